@@ -120,8 +120,10 @@ def test_infinite_frequency_added_mass_is_symmetric_and_positive(barge):
 def test_box_barge_short_wave_drift_tends_to_reflection_limit(barge):
     # Short waves are fully reflected by the flat upwave side: mean surge drift
     # -> 1/2 rho g B per unit amplitude^2 (e.g. Faltinsen 1990, Sea Loads, eq. 5.43).
-    # The coarse mesh (lambda / panel ~ 8 to 16) and the corner diffraction make
-    # the approach oscillatory: a +-25 % band per frequency, 10 % on the average.
+    # That is a limit for k B -> infinity; at k B = 4 to 8 the corner diffraction keeps the
+    # true drift away from it, so this is a band on the physics (+-25 % per frequency, 10 %
+    # on the average), not on the mesh: it checks the sign and the heading convention. The
+    # drift's accuracy is checked against a closed form below (fixed vertical cylinder).
     db, B = barge["db"], barge["B"]
     fx = db.mean_drift.sel(heading=0.0, influenced_dof="surge").values[1:] / (0.5 * RHO * G * B)
     assert np.all((fx > 0.75) & (fx < 1.25)), fx
@@ -131,3 +133,57 @@ def test_box_barge_short_wave_drift_tends_to_reflection_limit(barge):
     # beam seas: drift along +y tends to 1/2 rho g L
     fy = db.mean_drift.sel(heading=np.pi / 2, influenced_dof="sway").values[1:] / (0.5 * RHO * G * barge["L"])
     assert np.all((fy > 0.75) & (fy < 1.25)), fy
+
+
+def _havelock_cylinder_drift(ka: float) -> float:
+    """Mean drift on a fixed vertical cylinder in deep water, per rho g A^2 a (-).
+
+    The cylinder reaches down without end, so the diffraction solution is MacCamy & Fuchs
+    (1954) with the deep-water depth factor e^{kz}: far from the cylinder the scattered wave is
+    eta_s ~ A sqrt(2 / (pi k r)) e^{i (k r - pi/4)} F(theta), F = sum_n eps_n B_n cos(n theta),
+    B_n = -J_n'(ka) / H_n'(ka). The far-field momentum balance (Maruo 1960) for a fixed body in
+    deep water (C_g / C = 1/2) gives F_x = rho g A^2 / (2 pi k) int |F|^2 (1 - cos theta) dtheta:
+    Havelock's (1940) result. It tends to the 2/3 rho g A^2 a of reflection on a circle
+    (Faltinsen 1990 eq. 5.43 integrated over the lit half) as ka grows.
+    """
+    from scipy.special import h1vp, jvp
+
+    n = np.arange(int(ka) + 25)
+    coef = np.where(n == 0, 1.0, 2.0) * (-jvp(n, ka) / h1vp(n, ka))
+    theta = np.linspace(0.0, 2.0 * np.pi, 2049)[:-1]
+    amp = np.cos(np.outer(theta, n)) @ coef
+    return float(np.mean(np.abs(amp) ** 2 * (1.0 - np.cos(theta))) / ka)
+
+
+def test_havelock_closed_form_tends_to_the_reflection_limit():
+    # the reference itself: 2/3 rho g A^2 a for short waves, and less in long waves
+    assert _havelock_cylinder_drift(40.0) == pytest.approx(2.0 / 3.0, rel=0.01)
+    assert _havelock_cylinder_drift(0.5) < 0.5 * _havelock_cylinder_drift(1.0)
+
+
+def test_fixed_cylinder_drift_vs_havelock_closed_form():
+    # A deep truncated cylinder (draft 8 a: e^{-kT} <= 3e-4) held still by a huge mass, so the
+    # drift is that of diffraction alone. Mesh convergence measured on this cylinder
+    # (radius 1 m, ka = 1 and 2), panels 0.3 / 0.2 / 0.15 / 0.12 m: drift error against
+    # Havelock +5.3 / +3.3 / +2.7 / +2.4 % at ka = 1 and +0.1 / +0.6 / +1.1 / +1.1 % at ka = 2,
+    # and first-order surge excitation within 0.6 % of MacCamy-Fuchs at every size. The
+    # change from 0.2 to 0.15 m panels is under 0.6 %, so 0.15 m panels are converged to
+    # better than 1 % and the band is 3.5 % per frequency (was 25 % on the box barge).
+    from moorsim.hydro import vertical_cylinder
+
+    a, draft = 1.0, 8.0
+    ka = np.array([1.0, 2.0])
+    w = np.sqrt(ka / a * G)
+    ref = np.array([_havelock_cylinder_drift(x) for x in ka])
+    got = []
+    for h in (0.2, 0.15):
+        mesh = vertical_cylinder(a, draft, panel_size=h)
+        vol = np.pi * a * a * draft
+        db = run_bem(mesh, w, [0.0], rho=RHO, g=G, mass=1e8 * RHO * vol, center_of_gravity=(0.0, 0.0, -draft / 2),
+                     radii_of_gyration=(1e3, 1e3, 1e3), infinite_frequency=False, progress=False)
+        got.append(db.mean_drift.sel(heading=0.0, influenced_dof="surge").values / (RHO * G * a))
+        # held still: the sway drift vanishes by symmetry
+        assert np.all(np.abs(db.mean_drift.sel(heading=0.0, influenced_dof="sway").values) < 1e-6 * RHO * G * a)
+    coarse, fine = got
+    assert np.all(np.abs(fine / coarse - 1.0) < 0.01), (coarse, fine)
+    assert np.all(np.abs(fine / ref - 1.0) < 0.035), (fine, ref)
