@@ -121,6 +121,24 @@ def test_spiral_strand_against_astm_a586_table(row: tuple[float, float, float, f
     assert math.pi * p.diameter**2 / 4.0 > area
 
 
+@pytest.mark.parametrize("held_out", range(len(_ASTM_A586_TABLE_1)))
+def test_spiral_strand_d2_law_predicts_a_row_it_was_not_fitted_to(held_out: int) -> None:
+    # Out of sample: refit the catalogue's d^2 laws (least squares of y = c d^2) on the other
+    # six rows and predict the held-out one. A d^2 law holds when the fill factor does not
+    # change with size; the prediction must stay within the tolerances the catalogue claims
+    # (2 % MBL, 1.5 % mass), and the full seven-row fit is the catalogue's constant itself.
+    d = np.array([r[0] * _INCH for r in _ASTM_A586_TABLE_1])
+    mbl = np.array([r[1] * _SHORT_TON_FORCE for r in _ASTM_A586_TABLE_1])
+    mass = np.array([r[3] * _LB_PER_FT for r in _ASTM_A586_TABLE_1])
+    rest = np.arange(d.size) != held_out
+    p = line_properties("wire_spiral_strand", float(d[held_out]))
+    for y, got, tol in ((mbl, p.mbl, 0.02), (mass, p.mass_per_length, 0.015)):
+        c_rest = np.sum(y[rest] * d[rest] ** 2) / np.sum(d[rest] ** 4)
+        c_all = np.sum(y * d**2) / np.sum(d**4)
+        assert c_rest * d[held_out] ** 2 == pytest.approx(y[held_out], rel=tol)
+        assert got == pytest.approx(c_all * d[held_out] ** 2, rel=2e-4)  # constants to 4 figures
+
+
 def test_spiral_strand_stiffness_dnv_modulus_by_hand() -> None:
     # DNV-OS-E301 (2008) Ch.2 Sec.2 B106: spiral rope E = 1.13e11 N/m^2 on the
     # nominal area pi d^2 / 4.
