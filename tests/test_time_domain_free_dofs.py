@@ -18,6 +18,7 @@ import xarray as xr
 from moorsim.analysis.time_domain import (CoupledSimulation, DecaySpec, Environment, Floater, TimeDomainConfig,
                                           WaveLoads, decay_analysis, run_time_domain)
 from moorsim.analysis.time_domain.constraints import run_free_index
+from moorsim.conventions import DOF_NAMES
 from moorsim.analysis.time_domain.hydrostatics import LinearHydrostatics
 from moorsim.analysis.time_domain.mooring import LinearMooring
 from moorsim.analysis.time_domain.outputs import Recorder
@@ -219,3 +220,40 @@ def test_case_run_holds_the_dofs_in_both_loops(tmp_path, monkeypatch, caplog):
         pp = xr.load_dataset(f, engine="h5netcdf")
         a, b = pp.constraint_load.values, cc.constraint_load.values
         assert np.max(np.abs(a - b)) <= 1e-7 * np.max(np.abs(a)), f.name
+
+
+def test_run_summary_and_report_carry_the_held_dofs(tmp_path, monkeypatch, caplog):
+    """The run's JSON names its free DOFs and gives the constraint-load statistics of the held
+    ones, equal to the netCDF series over the same window; the report tabulates them."""
+    import json
+
+    from test_time_domain_cases import _case
+    from test_time_domain_compiled import _compare
+
+    from moorsim.report.html.time_domain_section import _constraint_table, _runs_table
+
+    data = _case("quasi-static")
+    data["body"]["free_dofs"] = ["surge", "sway", "yaw"]
+    data["analyses"]["time_domain"].update(seeds=[1])
+    _compare(data, tmp_path, monkeypatch, caplog)
+    entries = [p for p in (tmp_path / "compiled").rglob("*_seed*.json")]
+    assert entries
+    for p in entries:
+        e = json.loads(p.read_text())
+        assert e["free_dofs"] == ["surge", "sway", "yaw"]
+        held = e["statistics"]["constraint_load"]
+        assert sorted(held) == ["heave", "pitch", "roll"]
+        ds = xr.load_dataset(p.with_suffix(".nc"), engine="h5netcdf")
+        keep = ds.time.values >= e["statistics"]["discard"]
+        for dof, st in held.items():
+            series = ds.constraint_load.sel(dof=dof).values[keep]
+            assert st["max"] == pytest.approx(float(series.max()), rel=1e-12, abs=1e-9)
+            assert st["min"] == pytest.approx(float(series.min()), rel=1e-12, abs=1e-9)
+        sea = {"runs": [e], "discard": e["statistics"]["discard"]}
+        table = _constraint_table(sea, "sea")
+        assert table is not None and len(table.rows) == 3
+        assert "surge, sway, yaw" in str(_runs_table(sea, "sea").rows[0])
+        # a run free in all six DOFs has no constraint table
+        free = dict(e, free_dofs=list(DOF_NAMES), statistics={k: v for k, v in e["statistics"].items()
+                                                               if k != "constraint_load"})
+        assert _constraint_table({"runs": [free]}, "sea") is None

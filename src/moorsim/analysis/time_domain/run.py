@@ -189,7 +189,9 @@ def build_simulation(model: Case | MooringSystem, config: TimeDomainConfig, floa
     return sim, x_start, system
 
 
-def _stats_json(st: xr.Dataset, line_names: list[str]) -> dict[str, Any]:
+def _stats_json(st: xr.Dataset, line_names: list[str], free: list[int] | None = None) -> dict[str, Any]:
+    """The run's statistics for its JSON: motions (translations m, rotations deg), fairlead
+    tensions (N) and, for the DOFs held (not in ``free``), the constraint load (N, N m)."""
     out: dict[str, Any] = {"discard": st.attrs["discard"], "motion": {}, "lines": {}}
     for var in ("motion", "report_motion"):
         if f"{var}_mean" not in st:
@@ -201,6 +203,10 @@ def _stats_json(st: xr.Dataset, line_names: list[str]) -> dict[str, Any]:
                 s: dof_from_si(d, float(st[f"{var}_{s}"].values[i])) for s in ("mean", "std", "max", "min")}
     for k, name in enumerate(line_names):
         out["lines"][name] = {s: float(st[f"tension_{s}"].values[k]) for s in ("mean", "std", "max", "min")}
+    held = [i for i in range(6) if free is not None and i not in free]
+    if held and "constraint_load_mean" in st:
+        out["constraint_load"] = {DOF_NAMES[i]: {s: float(st[f"constraint_load_{s}"].values[i])
+                                                 for s in ("mean", "std", "max", "min")} for i in held}
     return out
 
 
@@ -360,7 +366,9 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
         LOG.warning("time domain %s: %s; its statistics are not a valid design result", label, f)
     entry = {"condition": cond.label, "lines_model": config.lines, "seed": int(seed), "flags": flags,
              "report_point": attrs["report_point"],
-             "file": str(file) if file else None, "statistics": _stats_json(st, names), "fairleads": table,
+             "free_dofs": [DOF_NAMES[i] for i in sim.free],
+             "file": str(file) if file else None, "statistics": _stats_json(st, names, list(sim.free)),
+             "fairleads": table,
              "wall_time_s": time.perf_counter() - t0, "broken": summ.broken,
              "fairlead_mismatch_m": summ.fairlead_mismatch, "newton_iterations": summ.newton_iterations,
              "unconverged_steps": summ.unconverged_steps, "time_loop": summ.loop,

@@ -18,13 +18,16 @@ def _flags(flags) -> object:
 
 
 def _runs_table(sea: dict, name: str) -> Table:
-    t = Table(f"{name}: runs", ["condition", "lines", "seed", "flags", "lines broken", "wall time"],
+    t = Table(f"{name}: runs", ["condition", "lines", "seed", "free DOFs", "flags", "lines broken", "wall time"],
               id=f"td-{safe_name(name)}-runs",
               notes=["a flagged run (yaw runaway, a line beyond its MBL, ...) is not a valid design result: it is "
                      "listed, and its statistics are shown marked, never averaged in silently"])
     for r in sea.get("runs", []):
         broken = ", ".join(f"{k} at {v:.4g} s" for k, v in (r.get("broken") or {}).items()) or "none"
-        t.add([r.get("condition", ""), r.get("lines_model", ""), cell(r.get("seed")), _flags(r.get("flags")), broken,
+        free = r.get("free_dofs")
+        free_text = "all six" if free is None or len(free) == 6 else (", ".join(free) or "none")
+        t.add([r.get("condition", ""), r.get("lines_model", ""), cell(r.get("seed")), free_text,
+               _flags(r.get("flags")), broken,
                cell(r.get("wall_time_s"), "s", 3)], condition=r.get("condition", ""), lines=r.get("lines_model", ""),
               seed=r.get("seed", ""))
     return t
@@ -41,6 +44,24 @@ def _motion_stats_table(sea: dict, name: str) -> Table:
             t.add([r.get("condition", ""), r.get("lines_model", ""), cell(r.get("seed")), dof.removesuffix("_deg"),
                    *(cell(st.get(s), unit) for s in _STATS)], dof=dof.removesuffix("_deg"),
                   lines=r.get("lines_model", ""), seed=r.get("seed", ""))
+    return t
+
+
+def _constraint_table(sea: dict, name: str) -> Table | None:
+    """The loads that held the DOFs a run was not free in (N, N m), or ``None`` if all moved."""
+    runs = [r for r in sea.get("runs", []) if (r.get("statistics") or {}).get("constraint_load")]
+    if not runs:
+        return None
+    t = Table(f"{name}: constraint loads holding the DOFs that were not free (after {_discard(sea):g} s)",
+              ["condition", "lines", "seed", "DOF", "mean", "std", "max", "min"], id=f"td-{safe_name(name)}-constraint",
+              notes=["the reaction a held DOF needs (constraint_load in the run's netCDF): what a fixed yaw, a "
+                     "turret bearing or a guide would carry"], collapsed=len(runs) > 4)
+    for r in runs:
+        for dof, st in r["statistics"]["constraint_load"].items():
+            unit = "N m" if dof in ROTATIONAL_DOFS else "N"
+            t.add([r.get("condition", ""), r.get("lines_model", ""), cell(r.get("seed")), dof,
+                   *(cell(st.get(s), unit) for s in _STATS)], dof=dof, lines=r.get("lines_model", ""),
+                  seed=r.get("seed", ""))
     return t
 
 
@@ -173,6 +194,9 @@ def _sea_subsection(results, figs: FigureSource, sea: dict, root: str, label: st
                                         else "") + "."))
     if sea.get("runs"):
         sub.blocks += [_runs_table(sea, name), _motion_stats_table(sea, name), _tension_stats_table(sea, name)]
+        held = _constraint_table(sea, name)
+        if held is not None:
+            sub.blocks.append(held)
     comp = _comparison_table(sea, name)
     if comp is not None:
         sub.blocks.append(comp)
