@@ -194,3 +194,12 @@ def test_the_models_below_the_analysis_do_not_use_it(layer):
 def test_only_the_command_line_uses_the_job_layer(layer):
     bad = _violations((layer,), ("moorsim.jobs",))
     assert not bad, f"{layer} imports the job layer (moorsim.jobs), which is above it:\n" + "\n".join(bad)
+
+
+@pytest.mark.parametrize("layer", ["moorsim.case", "moorsim.lines", "moorsim.hydro", "moorsim.system",
+                                   "moorsim.analysis", "moorsim.report", "moorsim.batch", "moorsim.jobs"])
+def test_only_the_command_line_uses_the_command_line_modules(layer):
+    bad = _violations((layer,), ("moorsim.cli", "moorsim.cli_common", "moorsim.cli_check", "moorsim.cli_frequency",
+                                 "moorsim.cli_report"))
+    assert not bad, f"{layer} imports the command line, which is above it (moorsim.consoles has the consoles):\n" + \
+        "\n".join(bad)

@@ -11,9 +11,9 @@ import os
 
 import click
 import typer
-from rich.console import Console
 from rich.markup import escape
 
+from .consoles import console, err_console
 from .errors import MoorsimError
 
 
@@ -21,9 +21,6 @@ def short_text(text: str, limit: int) -> str:
     """``text`` cut to ``limit`` characters (a copy of :func:`moorsim.case.bounded_text.short_text`,
     so that the command line does not import the case package before it needs it)."""
     return text if len(text) <= limit else text[: limit - 3] + "..."
-
-console = Console()
-err_console = Console(stderr=True)
 
 
 class _ConsoleWarnings(logging.Handler):

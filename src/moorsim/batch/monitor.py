@@ -84,7 +84,7 @@ class Monitor:
             return
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-        from moorsim.cli_common import err_console
+        from moorsim.consoles import err_console
 
         self._progress = Progress(TextColumn("{task.description}"), BarColumn(),
                                   TextColumn("{task.fields[done]}/{task.fields[ntasks]} tasks"),
@@ -187,7 +187,7 @@ class Monitor:
         if self._progress is not None:
             self._progress.console.print(text, highlight=False, soft_wrap=True)
         else:
-            from moorsim.cli_common import err_console
+            from moorsim.consoles import err_console
 
             (self.console or err_console).print(text, highlight=False, soft_wrap=True)
 

@@ -38,7 +38,7 @@ from moorsim.case.time_domain_section import Condition, DecaySpec, TimeDomainCon
 __all__ = ["DecayTask", "RunTask", "database_task", "decay_task", "frequency_task", "statics_task",
            "time_domain_run_task"]
 
-LOG = logging.getLogger("moorsim.batch")
+LOG = logging.getLogger("moorsim.jobs")
 
 #: seconds of wall time between two simulated-time events of a running task
 PROGRESS_INTERVAL_S = 1.0
