@@ -27,7 +27,8 @@ Geometries (all lengths in m):
 - :func:`semisubmersible`: column-stabilised floater: ``n`` vertical columns on
   a circle, optional heave plates (short wide cylinders at the keel) and
   rectangular ring pontoons between neighbouring columns, optional centre
-  column.  The parts are united by :func:`moorsim.hydro.panels.union_panels`;
+  column, and circular braces between any two points (OC4-DeepCwind's pontoons and
+  cross braces).  The parts are united by :func:`moorsim.hydro.panels.union_panels`;
   the ``y < 0`` side (and ``x < 0`` for an even ``n``) is then panelled as the
   mirror image of the other, so that the hull's symmetry can be used.
 - :func:`spar`: a hull of revolution about z from a profile of (radius, z)
@@ -53,6 +54,7 @@ from moorsim.errors import GeometryError
 from moorsim.hydro.mesh_symmetry import merged_like_symmetric, symmetry_label, with_symmetries  # noqa: F401
 from moorsim.hydro.panels import (
     Box,
+    CircularMember,
     drop_degenerate,
     grid_quads,
     PointedPontoon,
@@ -241,7 +243,7 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
                     n_columns: int = 3, pontoon_width: float | None = None,
                     pontoon_height: float | None = None, heave_plate_diameter: float | None = None,
                     heave_plate_height: float | None = None, center_column_diameter: float | None = None,
-                    panel_size: float | None = None, name: str = "semisubmersible") -> cpt.Mesh:
+                    braces=(), panel_size: float | None = None, name: str = "semisubmersible") -> cpt.Mesh:
     """Immersed hull of a column-stabilised semi-submersible.
 
     Outer columns (vertical cylinders from the keel, or the heave-plate top, to
@@ -275,6 +277,8 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
         Heave plate size (m); both or neither.
     center_column_diameter : float, optional
         Diameter of a central column (m).
+    braces : sequence of (start, end, diameter)
+        Circular members: end points ``[x, y, z]`` (m, body coordinates) and diameter (m).
     panel_size : float, optional
         Target panel edge length (m); default ``overall size / 16``.
     name : str
@@ -326,14 +330,56 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
             mid, d = 0.5 * (a + b), b - a
             prims.append(Box(center=(mid[0], mid[1], -T + hpt / 2), length=float(np.hypot(*d)), width=w,
                              height=hpt, heading=float(np.arctan2(d[1], d[0]))))
+    members = _brace_members(braces)
+    prims += [m for m in members if m.is_immersed()]
     quads = union_panels(prims, h)
     mesh = mesh_from_panels(quads, name)
     # The hull is symmetric about y = 0 (column 0 on -x), and about x = 0 for an even number of
     # columns, but the union's panels need not be: panel the y < 0 (x < 0) side as the mirror
-    # image of the other, so that the BEM solve can use the symmetry (with_symmetries).
-    sym = with_symmetries(mesh, like="xOz+yOz" if n % 2 == 0 else "xOz")
+    # image of the other, so that the BEM solve can use the symmetry (with_symmetries). Braces
+    # keep a plane only if their set is its own mirror image in it.
+    planes = [p for p in (["xOz", "yOz"] if n % 2 == 0 else ["xOz"]) if _mirror_invariant(members, p)]
+    if not planes:
+        return mesh
+    sym = with_symmetries(mesh, like="+".join(planes))
     return cpt.Mesh(merged_like_symmetric(sym).vertices, merged_like_symmetric(sym).faces, name=name,
                     auto_clean=False, auto_check=False)
+
+
+def _brace_members(braces) -> list[CircularMember]:
+    """:class:`CircularMember` s of ``(start, end, diameter)`` braces (m), checked."""
+    members = []
+    for k, brace in enumerate(braces):
+        try:
+            start, end, diameter = brace
+            a, b = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise GeometryError(f"braces[{k}] = {brace!r}: expected (start [x, y, z], end [x, y, z], diameter), "
+                                "m") from exc
+        if a.shape != (3,) or b.shape != (3,) or not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            raise GeometryError(f"braces[{k}]: start {start!r} and end {end!r} must be finite [x, y, z] points (m)")
+        d = _positive(f"braces[{k}].diameter", diameter)
+        length = float(np.linalg.norm(b - a))
+        if length <= 1e-9 * max(d, 1.0):
+            raise GeometryError(f"braces[{k}]: start and end coincide at {a.tolist()} m (a brace needs a length)")
+        members.append(CircularMember(tuple(a), tuple(b), d / 2))
+    return members
+
+
+def _mirror_invariant(members: list[CircularMember], plane: str) -> bool:
+    """Whether the set of braces is its own mirror image in ``plane`` ("xOz": y -> -y, "yOz": x -> -x)."""
+    axis = {"xOz": 1, "yOz": 0}[plane]
+
+    def key(m: CircularMember, mirror: bool) -> tuple:
+        ends = []
+        for p in (m.start, m.end):
+            q = list(p)
+            if mirror:
+                q[axis] = -q[axis]
+            ends.append(tuple(np.round(q, 6)))
+        return (*sorted(ends), round(m.radius, 6))
+
+    return sorted(key(m, False) for m in members) == sorted(key(m, True) for m in members)
 
 
 def vertical_cylinder(radius: float, draft: float, *, panel_size: float | None = None,

@@ -1,7 +1,8 @@
 """Low-level panelling: structured quadrilateral grids on simple solids, and their union.
 
 The hull generators of :mod:`moorsim.hydro.meshes` are built from a few solid
-*primitives* (vertical cylinders, boxes, power-law hulls, pointed pontoons).  Each primitive
+*primitives* (vertical cylinders, boxes, power-law hulls, pointed pontoons, circular
+members between two points).  Each primitive
 knows how to panel its own surface with quadrilaterals of a target edge length
 and whether a point lies inside it.  :func:`union_panels` then keeps only the
 panels that lie on the outer surface of the union of the primitives, so that a
@@ -371,7 +372,106 @@ class PointedPontoon:
         return (zeta > 0.0) & (zeta < 1.0) & (y < 0.5 * self.breadth) & (inside_mid | inside_end)
 
 
-Primitive = VerticalCylinder | Box | PowerLawHull | PointedPontoon
+@dataclass(frozen=True)
+class CircularMember:
+    """Solid circular member (brace, pontoon, inclined column) between two points, cut at ``z = z_cut``.
+
+    The member's axis runs from ``start`` to ``end`` (m, body coordinates); it is
+    panelled as the ``n_theta``-gon prism inscribed in the circle of ``radius`` (m)
+    about that axis, with flat end caps perpendicular to it, and only its part
+    ``z <= z_cut`` is a solid here (a member crossing the waterline is cut on it like a
+    column: the waterplane section is not panelled). The prism is convex, so the member
+    takes part in :func:`union_panels`; an end buried in another member is removed
+    there, the wall is cut along the exact intersection lines.
+
+    The polygon's corners are at the angles ``2 pi k / n_theta`` from the unit vector
+    ``e1`` normal to the axis (:meth:`frame`): in the vertical plane through the axis,
+    on the upper side, for a non-vertical member; ``+x`` for a vertical one.
+    """
+
+    start: tuple[float, float, float]
+    end: tuple[float, float, float]
+    radius: float
+    n_theta: int | None = None
+    z_cut: float = 0.0
+
+    def frame(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """``(axis unit vector, e1, e2, length in m)``: a right-handed frame ``e1 x e2 = axis``."""
+        a, b = np.asarray(self.start, dtype=float), np.asarray(self.end, dtype=float)
+        length = float(np.linalg.norm(b - a))
+        if not length > 0.0:
+            raise GeometryError(f"CircularMember: start and end coincide ({list(a)}), a member needs a length")
+        u = (b - a) / length
+        horiz = np.cross(u, [0.0, 0.0, 1.0])
+        if np.linalg.norm(horiz) < 1e-12:
+            e1 = np.array([1.0, 0.0, 0.0]) - u[0] * u
+        else:
+            e1 = np.cross(horiz, u)  # in the vertical plane through the axis, pointing up
+        e1 /= np.linalg.norm(e1)
+        return u, e1, np.cross(u, e1), length
+
+    def _n_theta(self, panel_size: float) -> int:
+        return self.n_theta or n_divisions(2.0 * np.pi * self.radius, panel_size, minimum=8)
+
+    def is_immersed(self) -> bool:
+        """Whether any of the member lies below ``z_cut`` (a member wholly above it adds nothing)."""
+        u, e1, e2, _ = self.frame()
+        lowest = min(self.start[2], self.end[2]) - self.radius * float(np.hypot(e1[2], e2[2]))
+        return lowest < self.z_cut
+
+    def halfspaces(self, panel_size: float) -> tuple[np.ndarray, np.ndarray]:
+        """The panelled solid (prism below ``z_cut``) as ``{p : N p <= d}``: ``(N (m, 3), d (m,) in m)``."""
+        u, e1, e2, _ = self.frame()
+        n_theta = self._n_theta(panel_size)
+        mid = 2.0 * np.pi * (np.arange(n_theta) + 0.5) / n_theta
+        a, b = np.asarray(self.start, dtype=float), np.asarray(self.end, dtype=float)
+        side = np.cos(mid)[:, None] * e1[None] + np.sin(mid)[:, None] * e2[None]
+        normals = np.concatenate([side, [u, -u, [0.0, 0.0, 1.0]]])
+        offsets = np.concatenate([side @ a + self.radius * np.cos(np.pi / n_theta),
+                                  [u @ b, -(u @ a), self.z_cut]])
+        return normals, offsets
+
+    def panels(self, panel_size: float) -> np.ndarray:
+        u, e1, e2, length = self.frame()
+        a = np.asarray(self.start, dtype=float)
+        r = self.radius
+        n_theta = self._n_theta(panel_size)
+        theta = np.linspace(0.0, 2.0 * np.pi, n_theta + 1)
+        ring = np.cos(theta)[:, None] * e1[None] + np.sin(theta)[:, None] * e2[None]  # (n + 1, 3)
+        s = np.linspace(0.0, length, n_divisions(length, panel_size) + 1)
+        wall = a + r * ring[:, None, :] + s[None, :, None] * u
+        q_wall = grid_quads(wall)
+        quads = [orient_outward(q_wall, panel_centroids(q_wall) - (a + np.outer(
+            (panel_centroids(q_wall) - a) @ u, u)))]
+        rr = np.linspace(0.0, r, n_divisions(r, panel_size) + 1)
+        for s_cap, sign in ((0.0, -1.0), (length, 1.0)):
+            disk = a + s_cap * u + rr[None, :, None] * ring[:, None, :]
+            q = drop_degenerate(grid_quads(disk))
+            quads.append(orient_outward(q, np.tile(sign * u, (len(q), 1))))
+        q = np.concatenate(quads)
+        z = q[..., 2]
+        tol = 1e-9 * max(panel_size, r)
+        below = np.all(z <= self.z_cut + tol, axis=1)
+        cut = ~below & np.any(z < self.z_cut - tol, axis=1)
+        pieces = [q[below]]
+        for quad in q[cut]:
+            sd = quad[:, 2] - self.z_cut
+            sd[np.abs(sd) <= tol] = 0.0
+            poly = _clip_polygon(quad, sd, keep_positive=False)
+            if len(poly) >= 3 and _polygon_area(poly) > tol * tol:
+                pieces.append(np.asarray(_polygon_quads(poly, tol)).reshape(-1, 4, 3))
+        return np.concatenate(pieces)
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        """Whether points are strictly inside the circular member, below ``z_cut``."""
+        p = np.atleast_2d(points) - np.asarray(self.start, dtype=float)
+        u, _, _, length = self.frame()
+        s = p @ u
+        rad = np.linalg.norm(p - s[:, None] * u, axis=1)
+        return (rad < self.radius) & (s > 0.0) & (s < length) & (p[:, 2] + self.start[2] < self.z_cut)
+
+
+Primitive = VerticalCylinder | Box | PowerLawHull | PointedPontoon | CircularMember
 
 
 def _clip_polygon(poly: np.ndarray, s: np.ndarray, keep_positive: bool) -> np.ndarray:
@@ -483,7 +583,8 @@ def union_panels(primitives: list[Primitive], panel_size: float) -> np.ndarray:
     Parameters
     ----------
     primitives : list
-        Convex solids with ``panels`` and ``halfspaces`` (``VerticalCylinder``, ``Box``).
+        Convex solids with ``panels`` and ``halfspaces`` (``VerticalCylinder``, ``Box``,
+        ``CircularMember``).
     panel_size : float
         Target panel edge length (m).
 
@@ -495,7 +596,7 @@ def union_panels(primitives: list[Primitive], panel_size: float) -> np.ndarray:
     for prim in primitives:
         if not hasattr(prim, "halfspaces"):
             raise GeometryError(f"union_panels: {type(prim).__name__} is not a convex primitive "
-                                "(VerticalCylinder or Box)")
+                                "(VerticalCylinder, Box or CircularMember)")
     eps = 1e-4 * panel_size
     tol = 1e-9 * panel_size
     solids = [prim.halfspaces(panel_size) for prim in primitives]
