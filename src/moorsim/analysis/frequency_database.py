@@ -57,7 +57,8 @@ def hull_mesh(hydro: Hydro, name: str, base_dir: str | Path | None = None) -> cp
         mesh = semisubmersible(h.column_diameter, h.column_spacing, h.draft, n_columns=h.n_columns,
                                pontoon_width=h.pontoon_width, pontoon_height=h.pontoon_height,
                                heave_plate_diameter=h.heave_plate_diameter, heave_plate_height=h.heave_plate_height,
-                               center_column_diameter=h.center_column_diameter, panel_size=ps, name=name)
+                               center_column_diameter=h.center_column_diameter, braces=h.brace_tuples(),
+                               repeat_braces=h.repeat_braces, panel_size=ps, name=name)
     elif h.type == "spar":
         mesh = spar(h.profile_points(), panel_size=ps, name=name)
     else:  # mesh file

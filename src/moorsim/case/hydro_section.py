@@ -32,12 +32,13 @@ from __future__ import annotations
 from typing import Annotated, Literal, Optional, Union
 
 import numpy as np
-from pydantic import Field, field_validator, model_validator
+from pydantic import ConfigDict, Field, field_validator, model_validator
 
-from moorsim.case.model_base import NO_VALUE, CaseModel, PositiveFloat, problems_error
+from moorsim.case.model_base import NO_VALUE, CaseModel, PositiveFloat, Vec3, problems_error
 
 __all__ = [
     "BoxHull",
+    "Brace",
     "FrequencyRange",
     "Hydro",
     "HullConfig",
@@ -112,8 +113,44 @@ class MultihullHull(_HullBase):
     form: Literal["auto", "pointed"] = "auto"
 
 
+class Brace(CaseModel):
+    """A circular member between two points (pontoon, cross brace), body coordinates (m).
+
+    Attributes
+    ----------
+    from, to : [x, y, z]
+        End points of the member's axis (m); let each end reach into the member it joins.
+        A brace crossing the waterline is cut on it; one wholly above it adds nothing.
+    diameter : float
+        Outer diameter (m).
+    """
+
+    model_config = ConfigDict(populate_by_name=True)
+
+    start: Vec3 = Field(alias="from")
+    end: Vec3 = Field(alias="to")
+    diameter: PositiveFloat
+
+    @model_validator(mode="after")
+    def _has_length(self) -> Brace:
+        if float(np.linalg.norm(np.subtract(self.end, self.start))) <= 1e-9 * max(self.diameter, 1.0):
+            raise problems_error([("to", self.end, f"must differ from 'from' = {self.start} m "
+                                                   "(a brace needs a length)")])
+        return self
+
+
 class SemisubmersibleHull(_HullBase):
-    """Column-stabilised floater, see :func:`moorsim.hydro.semisubmersible` (m)."""
+    """Column-stabilised floater, see :func:`moorsim.hydro.semisubmersible` (m).
+
+    ``braces`` add circular members between two points; with ``repeat_braces`` they are
+    given for column 0 (on ``-x``) and repeated at every column (rotated about z by
+    ``360 / n_columns`` deg). OC4-DeepCwind (``tests/data/oc4_semi_hull.yaml``)::
+
+        hull: {type: semisubmersible, column_diameter: 12.0, column_spacing: 50.0, draft: 20.0,
+               heave_plate_diameter: 24.0, heave_plate_height: 6.0, center_column_diameter: 6.5,
+               repeat_braces: true,
+               braces: [{from: [-20.207, 6.77, -17.0], to: [2.309, 19.77, -17.0], diameter: 1.6}, ...]}
+    """
 
     type: Literal["semisubmersible"]
     column_diameter: PositiveFloat
@@ -125,6 +162,12 @@ class SemisubmersibleHull(_HullBase):
     heave_plate_diameter: Optional[PositiveFloat] = None
     heave_plate_height: Optional[PositiveFloat] = None
     center_column_diameter: Optional[PositiveFloat] = None
+    braces: list[Brace] = Field(default_factory=list)
+    repeat_braces: bool = False
+
+    def brace_tuples(self) -> list[tuple[list[float], list[float], float]]:
+        """The braces as ``(start, end, diameter)`` (m), for :func:`moorsim.hydro.semisubmersible`."""
+        return [(b.start, b.end, b.diameter) for b in self.braces]
 
 
 class SparHull(_HullBase):

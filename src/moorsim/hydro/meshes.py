@@ -243,7 +243,8 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
                     n_columns: int = 3, pontoon_width: float | None = None,
                     pontoon_height: float | None = None, heave_plate_diameter: float | None = None,
                     heave_plate_height: float | None = None, center_column_diameter: float | None = None,
-                    braces=(), panel_size: float | None = None, name: str = "semisubmersible") -> cpt.Mesh:
+                    braces=(), repeat_braces: bool = False, panel_size: float | None = None,
+                    name: str = "semisubmersible") -> cpt.Mesh:
     """Immersed hull of a column-stabilised semi-submersible.
 
     Outer columns (vertical cylinders from the keel, or the heave-plate top, to
@@ -279,6 +280,9 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
         Diameter of a central column (m).
     braces : sequence of (start, end, diameter)
         Circular members: end points ``[x, y, z]`` (m, body coordinates) and diameter (m).
+    repeat_braces : bool
+        Repeat every brace at each outer column: ``n_columns`` copies rotated about z by
+        ``360 / n_columns`` deg (give the braces of column 0, on ``-x``).
     panel_size : float, optional
         Target panel edge length (m); default ``overall size / 16``.
     name : str
@@ -331,6 +335,8 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
             prims.append(Box(center=(mid[0], mid[1], -T + hpt / 2), length=float(np.hypot(*d)), width=w,
                              height=hpt, heading=float(np.arctan2(d[1], d[0]))))
     members = _brace_members(braces)
+    if repeat_braces:
+        members = [_rotated(m, 2.0 * np.pi * k / n) for k in range(n) for m in members]
     prims += [m for m in members if m.is_immersed()]
     quads = union_panels(prims, h)
     mesh = mesh_from_panels(quads, name)
@@ -364,6 +370,16 @@ def _brace_members(braces) -> list[CircularMember]:
             raise GeometryError(f"braces[{k}]: start and end coincide at {a.tolist()} m (a brace needs a length)")
         members.append(CircularMember(tuple(a), tuple(b), d / 2))
     return members
+
+
+def _rotated(member: CircularMember, angle: float) -> CircularMember:
+    """``member`` rotated about the z axis by ``angle`` (rad)."""
+    c, s = np.cos(angle), np.sin(angle)
+
+    def turn(p):
+        return (c * p[0] - s * p[1], s * p[0] + c * p[1], p[2])
+
+    return CircularMember(turn(member.start), turn(member.end), member.radius)
 
 
 def _mirror_invariant(members: list[CircularMember], plane: str) -> bool:
