@@ -41,6 +41,11 @@ def _inputs_tables(case) -> list:
         t = Table("Hydrodynamic database (hydro)", ["item", "value"], id="inputs-hydro")
         if h.hull is not None:
             hull = h.hull.model_dump(exclude_none=True)
+            braces, repeat = hull.pop("braces", None), hull.pop("repeat_braces", False)
+            if braces:  # a count, not every end point
+                sizes = ", ".join(sorted({f"{b['diameter']:g}" for b in braces}))
+                where = f" at each of {hull['n_columns']} columns" if repeat else ""
+                hull["braces"] = f"{len(braces)}{where} (diameter {sizes} m)"
             t.add(["hull", ", ".join(f"{k} {v}" for k, v in hull.items())])
         for k in ("database", "wamit"):
             if getattr(h, k) is not None:
