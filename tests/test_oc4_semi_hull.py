@@ -35,8 +35,10 @@ from typer.testing import CliRunner
 
 from moorsim.analysis.frequency_database import hull_mesh
 from moorsim.case import load_case
+from moorsim.case.hydro_section import Brace
 from moorsim.cli import app
 from moorsim.errors import CaseError
+from moorsim.hydro.mesh_symmetry import symmetry_label, with_symmetries
 
 CASE = Path(__file__).resolve().parent / "data" / "oc4_semi_hull.yaml"
 V_OC4 = 13917.0  # m^3, NREL/TP-5000-60601
@@ -174,6 +176,8 @@ def test_circular_members_have_the_published_displacement(brace_outside):
 def test_oc4_mesh_is_closed(mesh2):
     vol = _volumes(mesh2)
     assert np.ptp(vol) <= 1e-9 * vol.mean()
+    # the braces are their own mirror image in y = 0, so the mesh keeps the hull's symmetry
+    assert symmetry_label(with_symmetries(mesh2)) == "xOz"
     np.testing.assert_allclose((mesh2.faces_normals * mesh2.faces_areas[:, None]).sum(axis=0),
                                [0.0, 0.0, -mesh2.waterplane_area], atol=1e-9 * mesh2.waterplane_area)
     assert mesh2.vertices[:, 2].max() <= 1e-9
@@ -264,11 +268,12 @@ def test_a_dry_brace_adds_nothing_and_an_asymmetric_one_is_still_closed(tmp_path
     np.testing.assert_array_equal(m_all.vertices[m_all.faces], m_wet.vertices[m_wet.faces])
     lone = copy.deepcopy(dry)
     lone.hydro.hull.repeat_braces = False
-    lone.hydro.hull.braces = lone.hydro.hull.braces[:1]  # one lower pontoon, on the y > 0 side only
+    a, b, _ = _braces()[5]  # the lower pontoon between columns 2 and 0, on the y > 0 side only
+    lone.hydro.hull.braces = [Brace(start=a.tolist(), end=b.tolist(), diameter=D_BRACE)]
     mesh = hull_mesh(lone.hydro, "c")
+    assert symmetry_label(with_symmetries(mesh)) == "none"
     vol = _volumes(mesh)
     assert np.ptp(vol) <= 1e-9 * vol.mean()
-    a, b, _ = _braces()[0]
     mid, image = 0.5 * (a + b), 0.5 * (a + b) * [1.0, -1.0, 1.0]
     near = lambda p: np.linalg.norm(mesh.faces_centers - p, axis=1).min()  # noqa: E731
     assert near(mid) < 2.5 < near(image)  # the pontoon is there, its mirror image is not

@@ -25,13 +25,16 @@ hydro:
   # OC4-DeepCwind semi hull (Robertson et al. 2014, NREL/TP-5000-60601: displacement 13 917 m3).
   # Members from the OpenFAST r-test HydroDyn input
   # glue-codes/openfast/5MW_OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat:
-  # main column D 6.5 m to 20 m draft; offset (upper) columns D 12 m from z = -14 m, 50 m apart;
-  # base columns D 24 m x 6 m at the keel; pontoons and braces D 1.6 m. Joints as there, except
-  # that an end meeting a column on its surface is moved 2 m along the member into the column
-  # (an end on the surface leaves a sliver of water under its flat cap): the lower pontoons end
-  # 10 m from the base columns' axes (HydroDyn 12 m), the lower Y pontoons on the main column's
-  # axis (3.25 m), the cross braces 2 m beyond joint 38 (-3.25, 0, -16.2).
-  # Given for offset column 0 (on -x) and repeated at the other two (repeat_braces).
+  # main column D 6.5 m to 20 m draft; offset (upper) columns D 12 m from z = -14 m, 50 m apart
+  # (column 0 on -x, at x = -28.868 m); base columns D 24 m x 6 m at the keel; pontoons and braces
+  # D 1.6 m. Joints as there, except that an end meeting a column on its surface is moved 2 m
+  # along the member into the column (an end on the surface leaves a sliver of water under its
+  # flat cap): the lower pontoons end 10 m from the base columns' axes (HydroDyn joints 22-23 at
+  # 12 m), the lower Y pontoons on the main column's axis (joints 32-33 start on its surface), the
+  # cross braces 2 m beyond joint 38 (-3.25, 0, -16.2).
+  # One 120-degree sector, each member its own mirror image in y = 0 (so the mesh keeps that
+  # symmetry): the Y pontoons and the cross brace to column 0, the pontoons between columns 1
+  # and 2 (opposite column 0); repeat_braces adds the other two sectors.
   hull:
     type: semisubmersible
     column_diameter: 12.0
@@ -42,11 +45,11 @@ hydro:
     center_column_diameter: 6.5      # main column
     repeat_braces: true
     braces:
-      - {from: [-20.2073, 5.0, -17.0], to: [5.7735, 20.0, -17.0], diameter: 1.6}      # lower delta pontoon
-      - {from: [0.0, 0.0, -17.0], to: [-18.8675, 0.0, -17.0], diameter: 1.6}         # lower Y pontoon
-      - {from: [-2.0253, 0.0, -17.7812], to: [-22.87, 0.0, 9.13], diameter: 1.6}      # cross brace (cut at z = 0)
-      - {from: [-23.6714, 3.0, 10.0], to: [9.2376, 22.0, 10.0], diameter: 1.6}        # upper delta pontoon (dry)
-      - {from: [-3.25, 0.0, 10.0], to: [-22.87, 0.0, 10.0], diameter: 1.6}            # upper Y pontoon (dry)
+      - {from: [14.43376, -15.0, -17.0], to: [14.43376, 15.0, -17.0], diameter: 1.6}  # lower delta pontoon
+      - {from: [0.0, 0.0, -17.0], to: [-18.86751, 0.0, -17.0], diameter: 1.6}        # lower Y pontoon
+      - {from: [-2.02528, 0.0, -17.78115], to: [-22.87, 0.0, 9.13], diameter: 1.6}    # cross brace (cut at z = 0)
+      - {from: [14.43376, -19.0, 10.0], to: [14.43376, 19.0, 10.0], diameter: 1.6}    # upper delta pontoon (dry)
+      - {from: [-3.25, 0.0, 10.0], to: [-22.87, 0.0, 10.0], diameter: 1.6}           # upper Y pontoon (dry)
     panel_size: 2.0
   omega: {min: 0.1, max: 2.0, n: 20}
   headings_deg: [0.0]

@@ -143,13 +143,14 @@ class SemisubmersibleHull(_HullBase):
     """Column-stabilised floater, see :func:`moorsim.hydro.semisubmersible` (m).
 
     ``braces`` add circular members between two points; with ``repeat_braces`` they are
-    given for column 0 (on ``-x``) and repeated at every column (rotated about z by
-    ``360 / n_columns`` deg). OC4-DeepCwind (``tests/data/oc4_semi_hull.yaml``)::
+    given for one sector (e.g. those of column 0, on ``-x``) and repeated at every column
+    (rotated about z by ``360 / n_columns`` deg). OC4-DeepCwind
+    (``tests/data/oc4_semi_hull.yaml``)::
 
         hull: {type: semisubmersible, column_diameter: 12.0, column_spacing: 50.0, draft: 20.0,
                heave_plate_diameter: 24.0, heave_plate_height: 6.0, center_column_diameter: 6.5,
                repeat_braces: true,
-               braces: [{from: [-20.207, 6.77, -17.0], to: [2.309, 19.77, -17.0], diameter: 1.6}, ...]}
+               braces: [{from: [14.43376, -15.0, -17.0], to: [14.43376, 15.0, -17.0], diameter: 1.6}, ...]}
     """
 
     type: Literal["semisubmersible"]

@@ -282,7 +282,8 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
         Circular members: end points ``[x, y, z]`` (m, body coordinates) and diameter (m).
     repeat_braces : bool
         Repeat every brace at each outer column: ``n_columns`` copies rotated about z by
-        ``360 / n_columns`` deg (give the braces of column 0, on ``-x``).
+        ``360 / n_columns`` deg (give the braces of one sector). The mesh keeps the hull's
+        mirror symmetry if the braces (with their copies) are their own mirror image.
     panel_size : float, optional
         Target panel edge length (m); default ``overall size / 16``.
     name : str
@@ -383,19 +384,24 @@ def _rotated(member: CircularMember, angle: float) -> CircularMember:
 
 
 def _mirror_invariant(members: list[CircularMember], plane: str) -> bool:
-    """Whether the set of braces is its own mirror image in ``plane`` ("xOz": y -> -y, "yOz": x -> -x)."""
+    """Whether the set of braces is its own mirror image in ``plane`` ("xOz": y -> -y, "yOz": x -> -x).
+
+    Each brace's image must be a brace of the set (either way round, same radius) to within
+    1e-9 of the braces' extent: the round-off of :func:`_rotated`, not a rounding of the input.
+    """
+    if not members:
+        return True
     axis = {"xOz": 1, "yOz": 0}[plane]
-
-    def key(m: CircularMember, mirror: bool) -> tuple:
-        ends = []
-        for p in (m.start, m.end):
-            q = list(p)
-            if mirror:
-                q[axis] = -q[axis]
-            ends.append(tuple(np.round(q, 6)))
-        return (*sorted(ends), round(m.radius, 6))
-
-    return sorted(key(m, False) for m in members) == sorted(key(m, True) for m in members)
+    ends = np.array([[m.start, m.end] for m in members], dtype=float)  # (m, 2, 3)
+    radii = np.array([m.radius for m in members])
+    tol = 1e-9 * max(1.0, float(np.abs(ends).max()))
+    image = ends.copy()
+    image[..., axis] *= -1.0
+    for k in range(len(members)):
+        gap = np.minimum(np.abs(ends - image[k]).max(axis=(1, 2)), np.abs(ends - image[k, ::-1]).max(axis=(1, 2)))
+        if not np.any((gap <= tol) & (np.abs(radii - radii[k]) <= tol)):
+            return False
+    return True
 
 
 def vertical_cylinder(radius: float, draft: float, *, panel_size: float | None = None,
