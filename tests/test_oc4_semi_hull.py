@@ -39,6 +39,7 @@ from moorsim.case.hydro_section import Brace
 from moorsim.cli import app
 from moorsim.errors import CaseError
 from moorsim.hydro.mesh_symmetry import symmetry_label, with_symmetries
+from moorsim.hydro.meshes import semisubmersible
 
 CASE = Path(__file__).resolve().parent / "data" / "oc4_semi_hull.yaml"
 V_OC4 = 13917.0  # m^3, NREL/TP-5000-60601
@@ -292,3 +293,24 @@ def test_a_dry_brace_adds_nothing_and_an_asymmetric_one_is_still_closed(tmp_path
         length -= D_BASE / 2 * np.cos(np.pi / n) / np.cos(dphi[np.argmin(np.abs(dphi))])
     added = vol.mean() - _volumes(hull_mesh(no_brace.hydro, "d")).mean()
     assert added == pytest.approx(_f(8) * np.pi * 0.8**2 * length, rel=1e-3)
+
+
+def test_braces_ending_on_column_surfaces_are_closed_too():
+    """The r-test HydroDyn joints as they are (member ends on the circular columns' surfaces).
+
+    Joints 18-23 (lower pontoons), 30-35 (lower Y pontoons), 36-41 (cross braces), m.
+    """
+    joints = {18: (4.04145, 19, -17), 19: (-18.4752, 6, -17), 20: (-18.4752, -6, -17), 21: (4.04145, -19, -17),
+              22: (14.43375, -13, -17), 23: (14.43375, 13, -17), 30: (1.625, 2.815, -17),
+              31: (8.43376, 14.6077, -17), 32: (-3.25, 0, -17), 33: (-16.87, 0, -17), 34: (1.625, -2.815, -17),
+              35: (8.43376, -14.6077, -17), 36: (1.625, 2.815, -16.2), 37: (11.43376, 19.80385, 9.13),
+              38: (-3.25, 0, -16.2), 39: (-22.87, 0, 9.13), 40: (1.625, -2.815, -16.2),
+              41: (11.43376, -19.80385, 9.13)}
+    pairs = [(18, 19), (20, 21), (22, 23), (30, 31), (32, 33), (34, 35), (36, 37), (38, 39), (40, 41)]
+    mesh = semisubmersible(D_UP, 50.0, T, heave_plate_diameter=D_BASE, heave_plate_height=H_BASE,
+                           center_column_diameter=D_MAIN, braces=[(joints[a], joints[b], D_BRACE) for a, b in pairs],
+                           panel_size=4.0)
+    vol = _volumes(mesh)
+    assert np.ptp(vol) <= 1e-9 * vol.mean()
+    # within 0.1 % of the case file's hull (ends 2 m into the columns) at the same panels
+    assert vol.mean() == pytest.approx(_volumes(_mesh(4.0)).mean(), rel=1e-3)
