@@ -13,7 +13,9 @@ import pytest
 
 from moorsim.errors import GeometryError
 from moorsim.hydro.meshes import mesh_from_panels, semisubmersible
-from moorsim.hydro.panels import CircularMember, panel_centroids, union_panels
+from moorsim.hydro.panel_union import union_panels
+from moorsim.hydro.panels import panel_centroids
+from moorsim.hydro.primitives import CircularMember
 
 
 def _closure(quads):

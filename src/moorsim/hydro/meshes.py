@@ -28,7 +28,7 @@ Geometries (all lengths in m):
   a circle, optional heave plates (short wide cylinders at the keel) and
   rectangular ring pontoons between neighbouring columns, optional centre
   column, and circular braces between any two points (OC4-DeepCwind's pontoons and
-  cross braces).  The parts are united by :func:`moorsim.hydro.panels.union_panels`;
+  cross braces).  The parts are united by :func:`moorsim.hydro.panel_union.union_panels`;
   the ``y < 0`` side (and ``x < 0`` for an even ``n``) is then panelled as the
   mirror image of the other, so that the hull's symmetry can be used.
 - :func:`spar`: a hull of revolution about z from a profile of (radius, z)
@@ -52,20 +52,9 @@ import numpy as np
 
 from moorsim.errors import GeometryError
 from moorsim.hydro.mesh_symmetry import merged_like_symmetric, symmetry_label, with_symmetries  # noqa: F401
-from moorsim.hydro.panels import (
-    Box,
-    CircularMember,
-    drop_degenerate,
-    grid_quads,
-    PointedPontoon,
-    PowerLawHull,
-    VerticalCylinder,
-    n_divisions,
-    panel_areas,
-    panel_centroids,
-    panel_normals,
-    union_panels,
-)
+from moorsim.hydro.panel_union import union_panels
+from moorsim.hydro.panels import drop_degenerate, grid_quads, n_divisions, panel_areas, panel_centroids, panel_normals
+from moorsim.hydro.primitives import Box, CircularMember, PointedPontoon, PowerLawHull, VerticalCylinder
 
 #: Number of panels along the largest horizontal dimension used when no panel size is given.
 DEFAULT_PANELS_ALONG = 16
@@ -197,7 +186,7 @@ def multihull(n_hulls: int, hull_width: float, spacing: float, length: float, dr
         Of one demihull (power-law and pointed demihulls).
     form : {"auto", "pointed"}
         ``"pointed"``: flat-bottomed, wall-sided demihulls with ends pointed in plan and
-        raked below the waterline (:class:`moorsim.hydro.panels.PointedPontoon`, all faces
+        raked below the waterline (:class:`moorsim.hydro.primitives.PointedPontoon`, all faces
         planar, so the mesh has the exact volume and waterplane at any panel size): end
         taper ``e = L (1 - Cwp)``, rake ``L (Cwp - Cb)``; needs ``0.5 <= Cb <= Cwp < 1``.
         Example, case C with its given waterplane 9.65 m2 and displacement 1094.17 kg:
@@ -261,7 +250,7 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
 
     Panels inside the union of the members, and internal interfaces, are
     removed, and the panels crossing an intersection line are cut on it
-    (:func:`moorsim.hydro.panels.union_panels`): the surface is closed, so the
+    (:func:`moorsim.hydro.panel_union.union_panels`): the surface is closed, so the
     volume is that of the members as panelled (columns and plates are
     ``n``-gon prisms, inscribed in their circles) at any panel size.
 
