@@ -3,10 +3,11 @@
 Reference: the Python loop of :class:`moorsim.analysis.time_domain.coupling.CoupledSimulation`
 (``MOORSIM_TD_LOOP=python``), which the physics tests of the time domain validate. The compiled
 loop computes the same step; the two may differ by the order of a few floating-point sums
-(~1e-16 relative per step) and by where the outputs of a quasi-static step are read: the Python
-loop solves the catenaries once more at the converged pose, the compiled loop keeps the solve of
-the last Newton iterate, which is ``dt^2/4 |da|`` away with ``|da| <= 1e-7 (1 + |a|)`` (the Newton
-tolerance): 1e-9 m at dt 0.2 s, a tension change of ~1e-4 N on 1e6 N. Bound: 1e-8 of each
+(~1e-16 relative per step); with ``line_solves: iteration`` also by where the outputs of a
+quasi-static step are read: the Python loop solves the catenaries once more at the converged
+pose, the compiled loop keeps the solve of the last Newton iterate, which is ``dt^2/4 |da|`` away
+with ``|da| <= 1e-7 (1 + |a|)`` (the Newton tolerance): 1e-9 m at dt 0.2 s, a tension change of
+~1e-4 N on 1e6 N (with the default ``step`` both record the step's one solve). Bound: 1e-8 of each
 series' largest magnitude (the issue's requirement), positions, rotations, velocities and
 tensions, every sample of the main job's output files.
 

@@ -193,6 +193,14 @@ class TimeDomainConfig(_Model):
         then carry 3-9 kN of step-to-step tension noise, against 31-35 kN at
         0.8 and 2-5 kN in MoorDyn on the same fairlead motion, and their maxima
         come down to MoorDyn's (benchmarks/bench_coupled.py, 120 s).
+    line_solves : {"step", "iteration"}
+        Quasi-static lines: ``step`` (default) solves the catenaries once a step, at the
+        predicted pose, and the step's Newton iteration corrects that load with the mooring
+        stiffness, ``F(x1) = F(x_p) - K (x1 - x_p)``; ``x1 - x_p = dt^2 / 4 (a1 - a_p)`` is
+        of the order of 1e-5 m at dt 0.1 s, so the loads are those of a solve at each
+        iterate to about 1e-5 of their size (the run's JSON gives the largest
+        ``line_solve_offset_m``), at a third of the cost. The fairlead tensions recorded are
+        those of the solve. ``iteration`` solves at every Newton iterate (about 3 a step).
     coupling_iterations : int
         1: one line step per body step, the body corrected with the mooring
         stiffness (staggered predictor-corrector); > 1: lines re-stepped with
@@ -269,6 +277,7 @@ class TimeDomainConfig(_Model):
     line_dt: Positive | None = None
     line_segments: Annotated[int, Field(ge=1)] | None = None
     line_rho_inf: Annotated[float, Field(ge=0.0, le=1.0)] = 0.3
+    line_solves: Literal["step", "iteration"] = "step"
     coupling_iterations: Annotated[int, Field(ge=1, le=20)] = 1
     coupling_tol: Positive = 1e-4
     radiation: Literal["state-space", "convolution", "none"] = "state-space"

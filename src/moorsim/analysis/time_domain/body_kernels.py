@@ -32,7 +32,7 @@ from .load_kernels import (congruence, flow_load, hydrostatic_load, hydrostatic_
 from .loads import wave_load_kernel
 
 #: indices of BodyArrays.par
-B_DT, B_RAMP, B_FOLLOW, B_PSI0, B_TOL, B_MAXIT, B_NFREE, B_FLOWS = range(8)
+B_DT, B_RAMP, B_FOLLOW, B_PSI0, B_TOL, B_MAXIT, B_NFREE, B_FLOWS, B_QSSTEP = range(9)
 #: indices of EnvArrays.flags
 E_WAVES, E_DRIFT, E_WINDCOEF, E_ROTOR, E_CURCOEF, E_WIND, E_CURRENT, E_HULL = range(8)
 #: step status codes of the compiled loops
@@ -140,13 +140,16 @@ class Work(NamedTuple):
     W6: np.ndarray
     psi: np.ndarray  #: (1,) yaw of the step's loads and matrices
     fc: np.ndarray  #: (6,) constraint load of the fixed DOFs (:mod:`.constraints`), 0 in the free ones
+    x_q: np.ndarray  #: (6,) pose of the step's quasi-static line solve (``line_solves = "step"``)
+    F_q: np.ndarray  #: (6,) mooring load of that solve
+    q_off: np.ndarray  #: (1,) largest |x1 - x_q| of the run so far (m, rad)
 
 
 def new_work() -> Work:
     v = lambda: np.zeros(6)  # noqa: E731
     m = lambda: np.zeros((6, 6))  # noqa: E731
     return Work(v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), v(), m(), m(), m(), m(), m(),
-                m(), m(), np.zeros(1), v())
+                m(), m(), np.zeros(1), v(), v(), v(), np.zeros(1))
 
 
 # ----------------------------------------------------------------- radiation memory
@@ -323,6 +326,7 @@ def newton(body: BodyArrays, rad: RadiationArrays, env: EnvArrays, n: int, x, v,
     psi = wk.psi[0]
     tol = body.par[B_TOL]
     nf = int(body.par[B_NFREE])
+    per_step = body.par[B_QSSTEP] != 0.0
     h = 0.25 * dt * dt
     g = 0.5 * dt
     T = wk.T
@@ -354,7 +358,7 @@ def newton(body: BodyArrays, rad: RadiationArrays, env: EnvArrays, n: int, x, v,
         hydrostatic_load(body.hs_F0, body.hs_C, body.hs_x0, x1, h6, wk.K6, wk.W6)  # h6 = hydrostatics
         for i in range(6):
             F[i] = wk.wave[i] + h6[i] + body.ext[i]
-        if kind == 1:
+        if kind == 1 and (it == 0 or not per_step):
             (fair, anchor, on_body, active, seg0, L, w, c, jnt0, P, h_anchor, cb, ctol, guess, f_body, f_anchor,
              tension, p_fair, status) = qs_args
             Fm = system_line_forces(x1, fair, anchor, on_body, active, seg0, L, w, c, jnt0, P, h_anchor, cb, ctol,
@@ -364,6 +368,14 @@ def newton(body: BodyArrays, rad: RadiationArrays, env: EnvArrays, n: int, x, v,
                     return S_LINE_FAILED
             for i in range(6):
                 F[i] += Fm[i]
+                wk.F_q[i] = Fm[i]
+                wk.x_q[i] = x1[i]
+        elif kind == 1:  # one solve a step, at the predicted pose: its load corrected with the stiffness
+            for i in range(6):
+                acc = 0.0
+                for j in range(6):
+                    acc += body.K_moor[i, j] * (x1[j] - wk.x_q[j])
+                F[i] += wk.F_q[i] - acc
         else:
             for i in range(6):
                 acc = 0.0
@@ -421,6 +433,9 @@ def newton(body: BodyArrays, rad: RadiationArrays, env: EnvArrays, n: int, x, v,
     for i in range(6):
         x1[i] = x[i] + dt * v[i] + h * (a[i] + a1[i])
         v1[i] = v[i] + g * (a[i] + a1[i])
+    if kind == 1 and per_step:
+        for i in range(6):
+            wk.q_off[0] = max(wk.q_off[0], abs(x1[i] - wk.x_q[i]))
     return S_OK
 
 

@@ -116,7 +116,7 @@ def body_arrays(sim) -> BodyArrays:
     # the free DOFs first, then the fixed ones (BodyArrays.free): the kernel solves over free[:n_free]
     order = np.concatenate((free, np.setdiff1d(np.arange(6, dtype=np.int64), free))).astype(np.int64)
     par = np.array([sim.dt, sim.ramp, 1.0 if sim.follow else 0.0, sim._psi0, NEWTON_TOL, MAX_NEWTON,
-                    float(free.size), flows])
+                    float(free.size), flows, 1.0 if sim.solve_per_step else 0.0])
     D_b = fl.linear_damping + sim.memory.instant + sim._B_wd_b
     return BodyArrays(_f(sim.M_b), _f(fl.linear_damping), _f(fl.quadratic_damping), _f(sim._B_wd_b), _f(D_b),
                       _f(sim.ext), _f(hs.F0), _f(hs.C_b), _f(hs.x0), _f(sim._Kmoor), order, par)
@@ -289,6 +289,7 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
     s.steps += int(counters[C_STEP])
     s.newton_iterations += int(counters[C_NEWTON]) - newton0
     s.unconverged_steps += int(counters[C_UNCONV])
+    s.line_solve_offset = max(s.line_solve_offset, float(wk.q_off[0]))
     if recorder is not None:
         recorder.k = int(counters[C_SAMPLE])
     if qs:

@@ -49,6 +49,7 @@ from .constraints import free_index, reaction, solve_free
 from .floater import Floater, angular_velocity
 from .hull_crossflow import HullCrossflow
 from .loads import FlowCoefficients, RotorThrust, WaveLoads, body_to_global6, ramp_factor
+from .mooring import QuasiStaticMooring
 from .newton_settings import MAX_NEWTON, NEWTON_TOL
 from .outputs import Recorder
 
@@ -100,6 +101,9 @@ class RunSummary:
     #: steps whose body Newton iteration stopped at its iteration limit without meeting the tolerance
     unconverged_steps: int = 0
     fairlead_mismatch: float = 0.0
+    #: largest |x1 - x_p| (m, rad) between a step's end pose and the pose its quasi-static lines were
+    #: solved at (``line_solves = "step"``; 0 when they are solved at every iterate)
+    line_solve_offset: float = 0.0
     #: which loop stepped the run: "compiled", or "python: <why the compiled loop did not>"
     loop: str = ""
     broken: dict[str, float] = field(default_factory=dict)
@@ -131,13 +135,17 @@ class CoupledSimulation:
     free_dofs : sequence of int or None
         Indices (0..5, surge..yaw) of the DOFs that move; the others keep their starting value
         (:mod:`.constraints`). ``None``: all six.
+    line_solves : {"step", "iteration"}
+        Quasi-static lines solved once a step at the predicted pose, the Newton iteration
+        correcting their load with the mooring stiffness (``step``), or at every iterate
+        (``iteration``); see ``analyses.time_domain.line_solves``.
     """
 
     def __init__(self, floater: Floater, mooring, hydrostatics: Callable[[np.ndarray], np.ndarray],
                  hydrostatic_stiffness: Callable[[np.ndarray], np.ndarray], external_load: np.ndarray,
                  environment: Environment, *, dt: float, ramp: float = 0.0, radiation: str = "state-space",
                  follow_heading: bool = True, coupling_iterations: int = 1, compiled: bool = True,
-                 free_dofs: Sequence[int] | None = None) -> None:
+                 free_dofs: Sequence[int] | None = None, line_solves: str = "step") -> None:
         self.floater = floater
         self.mooring = mooring
         self.hs = hydrostatics
@@ -149,6 +157,13 @@ class CoupledSimulation:
         self.memory = floater.memory(radiation, self.dt)
         self.follow = follow_heading
         self.iters = int(coupling_iterations)
+        if line_solves not in ("step", "iteration"):
+            raise ValueError(f"line_solves = {line_solves!r}: expected 'step' or 'iteration'")
+        self.line_solves = line_solves
+        #: quasi-static lines solved once a step (their load then corrected with the stiffness)
+        self.solve_per_step = line_solves == "step" and isinstance(mooring, QuasiStaticMooring)
+        if self.solve_per_step:
+            mooring.solve_at_commit = False  # the step's one solve is the record
         self.M_b = floater.mass + floater.added_mass_inf
         self.summary = RunSummary()
         #: run the steps in the compiled loop when it covers the models (False: always the Python loop)
@@ -292,7 +307,15 @@ class CoupledSimulation:
                 vb = T.T @ v1
                 mu = T @ (mem_exp + self.memory.instant @ vb)
                 damp = T @ (fl.linear_damping @ vb + fl.quadratic_damping * np.abs(vb) * vb + B_wd_b @ vb)
-                F = (wave_now + self.hs(x1) + self.ext + self.mooring.load(x1, v1) - mu - damp)
+                if not self.solve_per_step:
+                    F_moor = self.mooring.load(x1, v1)
+                elif it == 0 and outer == 0:  # x1 is the predicted pose here
+                    x_solved = x1.copy()
+                    F_solved = self.mooring.load(x1, v1)
+                    F_moor = F_solved
+                else:
+                    F_moor = F_solved - Kmoor @ (x1 - x_solved)
+                F = (wave_now + self.hs(x1) + self.ext + F_moor - mu - damp)
                 if r > 0.0 and (env.wind is not None or env.current is not None):
                     F += r * self._flow_loads(n + 1, x1, v1, psi)
                 if env.hull_crossflow is not None:
@@ -318,6 +341,9 @@ class CoupledSimulation:
             bad = int(np.flatnonzero(~np.isfinite(np.concatenate((x1, v1, a1))))[0] % 6)
             raise InstabilityError(f"coupled time domain: the body's {DOF_NAMES[bad]} became non-finite at "
                                    f"t = {t1:.6g} s (dt = {dt:.4g} s); reduce dt or check the loads")
+        if self.solve_per_step:
+            self.summary.line_solve_offset = max(self.summary.line_solve_offset,
+                                                 float(np.max(np.abs(x1 - x_solved))))
         self.memory.commit(T.T @ v1)
         self.mooring.commit(t1, x1, v1)
         self.summary.steps += 1

@@ -75,6 +75,9 @@ class QuasiStaticMooring:
         self.out = LineOutputs(len(self.names))
         self.packed = PackedLines(system)
         self._at: np.ndarray | None = None  # pose of the last solve
+        #: solve again at the step's end pose when the last solve was elsewhere (False when the
+        #: coupled step solves once, at its predicted pose, and corrects with the stiffness)
+        self.solve_at_commit = True
 
     def stiffness(self) -> np.ndarray:
         return self.K
@@ -107,7 +110,7 @@ class QuasiStaticMooring:
         return 0.0
 
     def commit(self, t1: float, x1: np.ndarray, v1: np.ndarray) -> None:
-        if self._at is None or not np.array_equal(self._at, x1):
+        if self._at is None or (self.solve_at_commit and not np.array_equal(self._at, x1)):
             self.load(x1, v1)
         o, p = self.out, self.packed
         o.fairlead_force[:] = p.f_body

@@ -184,7 +184,8 @@ def build_simulation(model: Case | MooringSystem, config: TimeDomainConfig, floa
                                                mode=hc.mode)
     sim = CoupledSimulation(floater, mooring, hs, hs_K, ext, env, dt=config.dt, ramp=config.ramp,
                             radiation=config.radiation, follow_heading=config.follow_heading,
-                            coupling_iterations=config.coupling_iterations, free_dofs=free)
+                            coupling_iterations=config.coupling_iterations, free_dofs=free,
+                            line_solves=config.line_solves)
     sim.x_equilibrium = x_eq
     return sim, x_start, system
 
@@ -372,6 +373,7 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
              "wall_time_s": time.perf_counter() - t0, "broken": summ.broken,
              "fairlead_mismatch_m": summ.fairlead_mismatch, "newton_iterations": summ.newton_iterations,
              "unconverged_steps": summ.unconverged_steps, "time_loop": summ.loop,
+             "line_solves": sim.line_solves, "line_solve_offset_m": summ.line_solve_offset,
              "steps": summ.steps, "line_resteps": summ.line_resteps, "equilibrium": x0.tolist(),
              "input_fingerprint": fingerprint}
     if file is not None:
