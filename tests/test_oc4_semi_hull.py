@@ -234,7 +234,8 @@ def test_mesh_only_cli_on_the_oc4_case(tmp_path):
     out = tmp_path / "oc4.vtu"
     res = CliRunner().invoke(app, ["hydro", str(CASE), "--mesh-out", str(out), "--mesh-only"])
     assert res.exit_code == 0, res.output
-    assert out.is_file() and "displaced volume 13794" in res.output.replace(",", "")
+    # the console may wrap the line (its width depends on the tests run before in the process)
+    assert out.is_file() and "displaced volume 13794" in " ".join(res.output.replace(",", "").split())
 
 
 def _with(tmp_path, change) -> Path:
