@@ -1,7 +1,7 @@
 """Benchmark: batch efficiency of ``moorsim run`` on a local Dask cluster (issue 12).
 
 Eight independent coupled runs (a 30 x 15 x 5 m box barge on four 76 mm chains in 100 m of
-water, JONSWAP Hs 2 m Tp 8 s, eight seeds; lumped-mass dynamic lines by default) are run by
+water, JONSWAP Hs 1 m Tp 8 s, eight seeds; lumped-mass dynamic lines by default) are run by
 :func:`moorsim.jobs.run.run_case` with 1 worker (in process, no Dask) and with 2 workers
 (a ``LocalCluster`` of two single-threaded processes), each into a fresh results folder. The
 hydrodynamic database is computed once before (cached), so both batches load it.
@@ -54,7 +54,9 @@ def box_case(duration: float, lines: str, runs: int) -> dict:
             "duration": duration, "dt": 0.2, "ramp": 10.0, "discard": 20.0, "seeds": list(range(1, runs + 1)),
             "lines": lines, "output_dt": 0.4, "linear_damping": [[1e5 if i == j and i < 2 else (3e7 if i == j == 5
                                                                    else 0.0) for j in range(6)] for i in range(6)],
-            "sea_states": [{"name": "sea", "waves": {"type": "jonswap", "hs": 2.0, "tp": 8.0, "n_components": 100}}]}},
+            # Hs 1 m: in Hs 2 m these dynamic chains at dt 0.2 s carry a tension oscillation at 2 dt
+            # that grows into snap loads after about 40 s (both loops alike): not a valid run to time
+            "sea_states": [{"name": "sea", "waves": {"type": "jonswap", "hs": 1.0, "tp": 8.0, "n_components": 100}}]}},
     }
 
 

@@ -187,6 +187,9 @@ def test_failures_lists_every_part():
                                      {"name": "c", "status": "failed",
                                       "sea_states": [{"name": "storm", "status": "failed", "error": "x"}]}],
                         "summary_error": "no runs"},
+        "mesh_convergence": {"status": "failed", "error": "GCI order runs away"},
+        "fatigue": {"time_domain": {"status": "ok", "sea_states": [
+            {"name": "ss3", "status": "ok"}, {"name": "ss4", "status": "failed", "error": "no database"}]}},
     }
     assert failures(summary) == [
         "variant 'b': boom",
@@ -198,8 +201,11 @@ def test_failures_lists_every_part():
         "time domain variant 'b': no hydro",
         "time domain variant 'c' sea state 'storm': x",
         "time domain summary tables: no runs",
+        "BEM mesh convergence: GCI order runs away",
+        "fatigue sea state 'ss4': no database",
     ]
     assert failures({"frequency": {"status": "failed", "error": "no hull"}}) == ["frequency domain: no hull"]
+    assert failures({"fatigue": {"status": "failed", "error": "no scatter"}}) == ["fatigue: no scatter"]
 
 
 def test_an_internal_error_is_one_line_with_status_2(monkeypatch):

@@ -225,7 +225,8 @@ def failures(summary: dict) -> list[str]:
 
     Parts: statics variants; the frequency analysis, its sea states and its variants;
     the time-domain analysis, its sea states (a failed run fails its sea state), their
-    decay tests, its variants and its summary tables; the paper-layout tables.
+    decay tests, its variants and its summary tables; the BEM mesh convergence; the fatigue
+    analysis and its sea states; the paper-layout tables.
     """
     out: list[str] = []
 
@@ -269,6 +270,13 @@ def failures(summary: dict) -> list[str]:
                 seas(v, f"time domain variant {v.get('name')!r}")
         if td.get("summary_error"):
             out.append(f"time domain summary tables: {str(td['summary_error']).splitlines()[0]}")
+    if failed(summary.get("mesh_convergence")):
+        out.append(f"BEM mesh convergence: {first_line(summary['mesh_convergence'])}")
+    fat = summary.get("fatigue")
+    if failed(fat):
+        out.append(f"fatigue: {first_line(fat)}")
+    elif isinstance(fat, dict):
+        seas(fat.get("time_domain"), "fatigue")
     paper = summary.get("paper_tables")
     if failed(paper):
         out.append(f"paper tables: {first_line(paper)}")
