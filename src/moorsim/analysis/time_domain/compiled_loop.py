@@ -25,8 +25,7 @@ from numba import njit
 from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_LINE_UNSTABLE, S_NONFINITE, S_OK, commit_body,
                            finite_state, newton, predict)
 from .load_kernels import rotation
-from .mooring_kernels import (collect, mismatch, qs_break, record_breaks, restore_lines, save_lines, step_lines,
-                              step_lines_parallel)
+from .mooring_kernels import collect, mismatch, qs_break, record_breaks, restore_lines, save_lines, step_lines
 
 C_STEP, C_NEWTON, C_SAMPLE, C_FAILED, C_RESTEPS, C_UNCONV = range(6)
 
@@ -105,21 +104,19 @@ def advance_rigid(body, rad, env, wk, x, v, a, a_prev, kind, lin, qs_args, brk, 
 
 
 @njit(cache=True)
-def _lines_over_step(models, states, dyn, x0, v0, x1, t, dt, parallel, status) -> int:
+def _lines_over_step(models, states, dyn, x0, v0, x1, t, dt, status) -> int:
+    """Every line over the step (:func:`.mooring_kernels.step_lines`, one thread: numba's threads
+    over the lines, :func:`.mooring_kernels.step_lines_parallel`, were 10 to 80 times slower on the
+    2-core machine, see ``benchmarks/bench_line_threads.py``); ``x_driven <- x1``."""
     rb, on_body, index, nsub, code, rho_inf, K, x_driven, F_line, P0, PD0, P1, FA, snaps = dyn
-    if parallel:
-        bad = step_lines_parallel(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1,
-                                  FA, status)
-    else:
-        bad = step_lines(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1, FA,
-                         status)
+    bad = step_lines(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1, FA, status)
     x_driven[:] = x1
     return bad
 
 
 @njit(cache=True)
-def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, iters, tol, snapshot, parallel,
-                    qs_args, n1, out_every, out, lines_out, rp, broken_t, counters, fmis) -> int:
+def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, iters, tol, snapshot, qs_args, n1,
+                    out_every, out, lines_out, rp, broken_t, counters, fmis) -> int:
     """Steps ``counters[0] .. n1 - 1`` with lumped-mass lines (:class:`.mooring.DynamicMooring`).
 
     ``dyn = (fairleads (nl, 3), on_body (nl,), system rows (nl,), sub-steps, scheme code,
@@ -137,7 +134,7 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
         predict(body, rad, env, n, x, v, a, a_prev, wk)
         if snapshot:
             save_lines(states, snaps)
-        bad = _lines_over_step(models, states, dyn, x, v, wk.x_p, t, dt, parallel, status)
+        bad = _lines_over_step(models, states, dyn, x, v, wk.x_p, t, dt, status)
         if bad >= 0:
             counters[C_FAILED] = bad
             return S_LINE_UNSTABLE
@@ -150,7 +147,7 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
             mis = mismatch(rb, on_body, x_driven, wk.x1, P0, P1)
             if mis > tol and snapshot:
                 restore_lines(states, snaps)
-                bad = _lines_over_step(models, states, dyn, x, v, wk.x1, t, dt, parallel, status)
+                bad = _lines_over_step(models, states, dyn, x, v, wk.x1, t, dt, status)
                 if bad >= 0:
                     counters[C_FAILED] = bad
                     return S_LINE_UNSTABLE

@@ -27,20 +27,24 @@ import os
 import time
 from typing import Callable
 
+import numba
 import numpy as np
 
 from moorsim.conventions import DOF_NAMES
 from moorsim.errors import InstabilityError
 from moorsim.lines.catenary import DEFAULT_TOL
+from moorsim.lines.integrators import SCHEMES, new_snapshot_buffer
+from moorsim.lines.line_dynamics import _raise_status
+from moorsim.lines.lumped_mass import P_VMAX
 
-from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_NONFINITE, S_OK, BodyArrays, EnvArrays,
-                           RadiationArrays, new_work)
-from .compiled_loop import C_FAILED, C_NEWTON, C_SAMPLE, C_STEP, C_UNCONV, advance_rigid
+from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_LINE_UNSTABLE, S_NONFINITE, S_OK, BodyArrays,
+                           EnvArrays, RadiationArrays, new_work)
+from .compiled_loop import C_FAILED, C_NEWTON, C_RESTEPS, C_SAMPLE, C_STEP, C_UNCONV, advance_dynamic, advance_rigid
 from .floater import RadiationMemory
 from .hull_crossflow import HullCrossflow
 from .hydrostatics import LinearHydrostatics
 from .loads import FlowCoefficients, RotorThrust, WaveLoads
-from .mooring import LinearMooring, QuasiStaticMooring
+from .mooring import DynamicMooring, LinearMooring, QuasiStaticMooring
 from .newton_settings import MAX_NEWTON, NEWTON_TOL
 
 LOG = logging.getLogger(__name__)
@@ -78,8 +82,12 @@ def unsupported(sim, exact_type: bool) -> str | None:
     if not exact_type:
         return f"{type(sim).__name__} is a subclass of CoupledSimulation"
     m = sim.mooring
-    if type(m) not in (QuasiStaticMooring, LinearMooring):
+    if type(m) not in (QuasiStaticMooring, LinearMooring, DynamicMooring):
         return f"{getattr(m, 'kind', type(m).__name__)} lines are not in the compiled loop yet"
+    if type(m) is DynamicMooring:
+        why = _dynamic_unsupported(m)
+        if why is not None:
+            return why
     if not isinstance(sim.hs, LinearHydrostatics) or sim.hs_K != sim.hs.stiffness:
         return "the hydrostatics are a user function, not LinearHydrostatics"
     mem = sim.memory
@@ -94,6 +102,21 @@ def unsupported(sim, exact_type: bool) -> str | None:
     for obj, cls, what in checks:
         if obj is not None and type(obj) is not cls:
             return f"{what} of type {type(obj).__name__}"
+    return None
+
+
+def _dynamic_unsupported(m: DynamicMooring) -> str | None:
+    """Why the lumped-mass lines of ``m`` must step in Python, or ``None``. Every scheme of the
+    Python path (implicit generalized-alpha, rk4, rk2 with sub-steps) is covered; the kernels take
+    the lines as tuples, whose items must share one numba type (indexed in a loop)."""
+    if not m.models:
+        return "a dynamic mooring without simulated lines"
+    if m.code not in SCHEMES.values():
+        return f"line scheme {m.scheme!r} unknown to the compiled loop"
+    tm, ts = numba.typeof(m.models[0]), numba.typeof(m.states[0])
+    for name, model, st in zip(m.sim_names, m.models, m.states):
+        if numba.typeof(model) != tm or numba.typeof(st) != ts:
+            return f"line {name!r} has arrays of other types than the first line's"
     return None
 
 
@@ -233,6 +256,7 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
     """
     m = sim.mooring
     qs = isinstance(m, QuasiStaticMooring)
+    dynamic = isinstance(m, DynamicMooring)
     kind = 1 if qs else 0
     body, rad, env = body_arrays(sim), radiation_arrays(sim.memory), env_arrays(sim)
     wk = new_work()
@@ -240,6 +264,7 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
     a_prev = a.copy()
     qs_args = _qs_args(m)
     nl = len(m.names)
+    dt = float(body.par[B_DT])
     if qs:
         p = m.packed
         lines_out = (p.f_body, p.p_fair, p.f_anchor, p.tension)
@@ -250,8 +275,18 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
     else:
         o = m.out
         lines_out = (_f(o.fairlead_force), _f(o.fairlead_position), _f(o.anchor_force), _f(o.tension))
-        lin = (_f(m.F0), _f(m.K), _f(m.x0))
-        brk = (-1, np.inf, np.inf, np.full(nl, np.nan))
+        if dynamic:  # the kernels write the mooring's own output arrays
+            assert all(a is b for a, b in zip(lines_out, (o.fairlead_force, o.fairlead_position, o.anchor_force,
+                                                          o.tension)))
+            line_models, line_states, dyn = _dynamic_args(m, dt)
+            broken_t = np.full(nl, np.nan)
+            for k, name in enumerate(m.sim_names):
+                if name in m.broken_at:
+                    broken_t[m.index[k]] = m.broken_at[name]
+            fmis = np.array([float(m.mismatch)])
+        else:
+            lin = (_f(m.F0), _f(m.K), _f(m.x0))
+            brk = (-1, np.inf, np.inf, np.full(nl, np.nan))
     out, rp = _recorder_arrays(recorder, nl)
     every = int(output_every) if recorder is not None else n_steps + 1
     counters = np.zeros(6, np.int64)
@@ -259,14 +294,18 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
         counters[C_SAMPLE] = recorder.k
     timer = ProgressTimer(progress)
     block = 500  # steps per call, adapted to about PROGRESS_EVERY / 2 s of wall time
-    dt = float(body.par[B_DT])
     newton0 = int(counters[C_NEWTON])
     while counters[C_STEP] < n_steps:
         n1 = min(n_steps, int(counters[C_STEP]) + block)
         n_start = int(counters[C_STEP])
         t_call = time.perf_counter()
-        status = advance_rigid(body, rad, env, wk, x, v, a, a_prev, kind, lin, qs_args, brk, n1, every, out,
-                               lines_out, rp, counters)
+        if dynamic:
+            status = advance_dynamic(body, rad, env, wk, x, v, a, a_prev, line_models, line_states, dyn, sim.iters,
+                                     float(m.tol), bool(m.snapshot), qs_args, n1, every, out, lines_out,
+                                     rp, broken_t, counters, fmis)
+        else:
+            status = advance_rigid(body, rad, env, wk, x, v, a, a_prev, kind, lin, qs_args, brk, n1, every, out,
+                                   lines_out, rp, counters)
         took = time.perf_counter() - t_call
         done = int(counters[C_STEP]) - n_start
         if status == S_OK and done > 0 and took > 0:
@@ -279,11 +318,22 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
             t1 = (int(counters[C_STEP]) + 1) * dt
             raise InstabilityError(f"coupled time domain: the body's {DOF_NAMES[int(counters[C_FAILED])]} became "
                                    f"non-finite at t = {t1:.6g} s (dt = {dt:.4g} s); reduce dt or check the loads")
-        elif status == S_LINE_FAILED:
+        elif status == S_LINE_UNSTABLE and dynamic:
+            _sync_dynamic(m, broken_t, counters, fmis)
+            k = int(counters[C_FAILED])
+            try:  # the error of the Python loop (DynamicMooring._step_lines), from the failed line's state
+                _raise_status(m.states[k], m.sim_names[k], dt / m.substeps(dt), m.scheme,
+                              float(m.models[k].par[P_VMAX]))
+            except InstabilityError as exc:
+                raise InstabilityError(f"coupled time domain: {exc}") from None
+            raise RuntimeError(f"compiled coupled loop: line {m.sim_names[k]!r} failed without a status")
+        elif status == S_LINE_FAILED and not dynamic:
             _python_step(sim, m, qs_args, brk, x, v, a, a_prev, int(counters[C_STEP]), every, recorder, counters)
         elif status != S_OK:
             raise RuntimeError(f"compiled coupled loop: unexpected status {status}")
         timer(float(counters[C_STEP]) * dt)
+    if dynamic:
+        _sync_dynamic(m, broken_t, counters, fmis)
     sim.constraint_load = wk.fc.copy()
     s = sim.summary
     s.steps += int(counters[C_STEP])
@@ -300,6 +350,36 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
         o.fairlead_position[:] = p.p_fair
         m._at = None
     return x, v
+
+
+def _dynamic_args(m: DynamicMooring, dt: float) -> tuple:
+    """``models, states, dyn`` of :func:`.compiled_loop.advance_dynamic` for ``m``: the line models,
+    states and snapshot buffers as tuples (numba's homogeneous tuples, indexed in the loops) of the
+    Python objects themselves (the lines advance in place), ``m._x_driven`` and ``m._F_line``
+    themselves (updated in place). Tuples, not numba typed lists: a typed list of line states
+    compiles its methods in every new process (~2 s a type), a tuple costs nothing at run time
+    (the loop is compiled, and cached on disk, once per number of lines)."""
+    models, states, snaps = tuple(m.models), tuple(m.states), tuple(m._snap)
+    for arr in (m._x_driven, m._F_line):
+        assert arr.dtype == np.float64 and arr.flags.c_contiguous and arr.shape == (6,)
+    nls = len(m.models)
+    on_body = np.ascontiguousarray(m.body_mask[:, 0], np.bool_)
+    dyn = (_f(m.rb_all), on_body, np.ascontiguousarray(m.index, np.int64), int(m.substeps(dt)), int(m.code),
+           float(m.rho_inf), _f(m.K), m._x_driven, m._F_line, np.zeros((nls, 3)), np.zeros((nls, 3)),
+           np.zeros((nls, 3)), np.zeros((nls, 3)), snaps)
+    return models, states, dyn
+
+
+def _sync_dynamic(m: DynamicMooring, broken_t: np.ndarray, counters: np.ndarray, fmis: np.ndarray) -> None:
+    """The compiled loop's bookkeeping back into ``m``: re-steps, largest mismatch, line breaks
+    (the line states, outputs, driven pose and line force are ``m``'s own arrays)."""
+    m.resteps += int(counters[C_RESTEPS])
+    counters[C_RESTEPS] = 0
+    m.mismatch = float(fmis[0])
+    for k, name in enumerate(m.sim_names):
+        j = m.index[k]
+        if np.isfinite(broken_t[j]) and name not in m.broken_at:
+            m.broken_at[name] = float(broken_t[j])
 
 
 def _sync_quasi_static(m: QuasiStaticMooring, qs_args: tuple, brk: tuple) -> None:

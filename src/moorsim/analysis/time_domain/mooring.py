@@ -265,6 +265,12 @@ class DynamicMooring:
         for st, snap in zip(self.states, self._snap):
             restore_state(st, snap)
 
+    def substeps(self, dt: float) -> int:
+        """Line steps per body step ``dt`` (s): 1 for the implicit scheme or without ``line_dt``."""
+        if self.code == SCHEMES["generalized-alpha"] or self.line_dt is None or self.line_dt >= dt:
+            return 1
+        return int(math.ceil(dt / self.line_dt - 1e-9))
+
     def _step_lines(self, t: float, dt: float, x0, v0, x1) -> None:
         P0, PD0 = self._fairleads(x0, v0)
         # Each step starts where the lines' fairlead nodes are (where the previous step drove
@@ -277,13 +283,10 @@ class DynamicMooring:
                 P0[k] = st.r[-1]
         P1, _ = self._fairleads(x1)
         FA = np.ascontiguousarray(2.0 * (P1 - P0 - PD0 * dt) / (dt * dt))
+        nsub = self.substeps(dt)
+        h = dt / nsub
         for k, (m, st) in enumerate(zip(self.models, self.states)):
             p0, pd0, fa = P0[k], PD0[k], FA[k]
-            if self.code == SCHEMES["generalized-alpha"] or self.line_dt is None or self.line_dt >= dt:
-                nsub = 1
-            else:
-                nsub = int(math.ceil(dt / self.line_dt - 1e-9))
-            h = dt / nsub
             for j in range(nsub):
                 tau = j * h
                 fp = np.ascontiguousarray(p0 + pd0 * tau + 0.5 * fa * tau * tau)
