@@ -15,6 +15,9 @@ on a shared machine the figures are noisy.
 
 Run:  python benchmarks/bench_td_loop.py [case.yaml=examples/semi_fowt.yaml] [duration_s=1800]
 
+``case`` may also be ``box:dynamic`` or ``box:quasi-static``: the box barge of ``bench_batch.py``
+(four 360 m chains of 20 elements, JONSWAP Hs 2 m, dt 0.2 s) with those lines.
+
 Measured 2026-12-16 (2 cores shared, load average 2.1-2.3), ``python benchmarks/bench_td_loop.py
 examples/semi_fowt.yaml 900``: Python loop 27.04 s run wall time for 9000 steps (3004 us a step,
 set-up and output included), compiled loop 5.26 s (585 us), ratio 5.1; 2.92 Newton iterations a
@@ -50,11 +53,22 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def reduced(path: Path, duration: float) -> dict:
-    data = yaml.safe_load(path.read_text())
+    if str(path).startswith("box:"):
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from bench_batch import box_case
+
+        data = box_case(duration, str(path)[4:], 1)
+    else:
+        data = yaml.safe_load(path.read_text())
     td = data["analyses"]["time_domain"]
     td.update(duration=float(duration), seeds=[td.get("seeds", [1])[0]], variants=False)
+    td["discard"] = min(float(td.get("discard", 0.0)), 0.5 * float(duration))  # must be shorter than the run
     td.pop("decay", None)
-    td["sea_states"] = td["sea_states"][:1]
+    # the time domain's own sea states, else the frequency analysis's (Case.sea_states), else the
+    # top-level environment (left as it is: one sea state)
+    seas = td.get("sea_states") or (data["analyses"].get("frequency") or {}).get("sea_states")
+    if seas:
+        td["sea_states"] = seas[:1]
     td.pop("conditions", None)
     if isinstance(td.get("lines"), list):
         td["lines"] = td["lines"][0]

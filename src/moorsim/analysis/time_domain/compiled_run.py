@@ -14,11 +14,17 @@ from the converged pose by the last Newton correction, ``dt^2/4 |da|`` with ``|d
 :class:`.hydrostatics.LinearHydrostatics`, state-space (sparse), convolution or no radiation
 memory, linear, quadratic and wave-drift damping, first-order and drift waves, wind on
 coefficient tables and a rotor (series computed before the loop), current on coefficient
-tables, and the hull cross-flow. Dynamic lines, user callables for the hydrostatics and
-subclasses of the simulation take the Python loop.
+tables, and the hull cross-flow; and lumped-mass dynamic lines
+(:class:`.mooring.DynamicMooring`, :func:`.compiled_loop.advance_dynamic`: every scheme of the
+Python path, implicit generalized-alpha and sub-stepped rk4 / rk2, coupling iterations with
+re-steps from the lines' snapshots, line breaks of transients, held DOFs; the line states are the
+mooring's own arrays, advanced in place). User callables for the hydrostatics and subclasses of
+the simulation (or of the moorings) take the Python loop.
 
 A catenary that the warm-started kernel cannot solve sends that one step to the Python loop,
-whose checked solver finds the line from other starts or raises the error naming it.
+whose checked solver finds the line from other starts or raises the error naming it. A dynamic
+line whose integrator fails stops the run with the Python loop's error (line, node, time), read
+from that line's state.
 """
 from __future__ import annotations
 

@@ -4,13 +4,15 @@ Given the fairlead motion over a step, the lumped-mass lines of a coupled run ar
 :func:`step_lines` advances every line with the line integrator's own kernel
 (:func:`moorsim.lines.integrators.step_kernel`: generalized-alpha or RK sub-steps) without
 returning to Python; :func:`step_lines_parallel` does the same with one numba thread per line
-(``prange``). The fairlead of each line moves with the constant acceleration that carries it
-from where its node is at ``t`` to the fairlead of the predicted pose at ``t + dt``, as in
+(``prange``; not used by the loop, slower on two cores). The fairlead of each line moves with
+the constant acceleration that carries it from where its node is at ``t`` to the fairlead of
+the predicted pose at ``t + dt``, as in
 :meth:`.mooring.DynamicMooring._step_lines` (whose docstring says why the path starts at the
 node, not at the body's fairlead).
 
-The lines are passed as numba typed lists of :class:`moorsim.lines.lumped_mass.LineModel` and
-:class:`moorsim.lines.integrators.LineState` (their arrays are shared with the Python objects).
+The lines are passed as tuples (or numba typed lists, :func:`step_lines_parallel`) of
+:class:`moorsim.lines.lumped_mass.LineModel` and :class:`moorsim.lines.integrators.LineState`
+(their arrays are shared with the Python objects).
 """
 from __future__ import annotations
 
@@ -102,7 +104,11 @@ def step_lines(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_i
 @njit(cache=True, parallel=True)
 def step_lines_parallel(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1, FA,
                         status) -> int:
-    """:func:`step_lines` with the lines shared among numba's threads (``prange``)."""
+    """:func:`step_lines` with the lines shared among numba's threads (``prange``).
+
+    Not used by the compiled loop: on the 2-core machine it was 10 to 80 times slower than
+    :func:`step_lines` (``benchmarks/bench_line_threads.py``), and its loop over the lines needs
+    them as numba typed lists (the loop takes tuples, see :func:`.compiled_run._dynamic_args`)."""
     _kinematics(states, rb, on_body, x0, v0, x1, dt, P0, PD0, P1, FA)
     for k in prange(len(models)):
         status[k] = _one_line(models[k], states[k], t, dt, nsub, P0[k], PD0[k], FA[k], code, rho_inf)
