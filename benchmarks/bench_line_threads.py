@@ -11,9 +11,12 @@ layer and thread count, and the load average.
 Run:  python benchmarks/bench_line_threads.py [steps=300] [reps=3]
 
 Measured 2026-12-24 (2 cores shared with two other sessions, load average 2.4-3.7, threading
-layer omp, 2 threads): one thread 88-850 us a step, the threads 7800-11400 us: the threads lose
-10 to 80 times (the OpenMP workers spin for cores the other processes hold). The compiled loop
-therefore steps the lines on one thread (:func:`.compiled_loop._lines_over_step`).
+layer omp, 2 threads), ``python benchmarks/bench_line_threads.py 300 3`` and a scratch version
+of it: one thread 87-850 us a body step, the threads 420-11400 us, 3 to 90 times slower in every
+block (the OpenMP workers wait for cores the other processes hold; four lines of ~25 us each
+leave nothing to share). The compiled loop therefore steps the lines on one thread
+(:func:`.compiled_loop._lines_over_step`); on a machine with idle cores and many long lines,
+measure again.
 """
 from __future__ import annotations
 

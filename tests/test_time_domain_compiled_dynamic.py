@@ -112,12 +112,18 @@ def test_box_barge_dynamic_lines_compiled_equals_python(tmp_path, monkeypatch):
 
 def test_box_barge_dynamic_line_break_compiled_equals_python(tmp_path, monkeypatch):
     """(b) A transient: line L1 breaks at 35 s (its fairlead node then free); the break time, the
-    zero tension after it and the drift that follows agree."""
-    data = _data(70.0, conditions=[{"kind": "transient", "line": "L1", "break_time": 35.0}])
+    zero tension after it and the drift that follows agree. And a damaged condition (L2 absent
+    from the start: three simulated lines written to rows 0, 2, 3 of the outputs)."""
+    data = _data(70.0, conditions=[{"kind": "transient", "line": "L1", "break_time": 35.0},
+                                   {"kind": "damaged", "lines": ["L2"]}])
     runs = _compare_job(data, tmp_path, monkeypatch)
-    (entry, ds), = runs.values()
+    assert len(runs) == 2
+    (entry, ds), = [r for r in runs.values() if r[1].attrs["condition"].startswith("transient")]
     assert entry["broken"] == {"L1": pytest.approx(35.0, abs=0.2)}
     assert float(np.max(np.abs(ds["tension"].sel(line="L1", time=slice(36.0, None))))) == 0.0
+    (_, dam), = [r for r in runs.values() if r[1].attrs["condition"].startswith("damaged")]
+    assert float(np.max(np.abs(dam["tension"].sel(line="L2")))) == 0.0
+    assert float(np.min(dam["tension"].sel(line="L1"))) > 1e5
 
 
 def test_box_barge_dynamic_held_dofs_compiled_equals_python(tmp_path, monkeypatch):
@@ -220,3 +226,17 @@ def test_unstable_run_differs_between_loops_as_much_as_from_a_1e15_m_perturbatio
     assert own["motion"] > 1e-3 and own["tension"] > 1e-2  # the run is that sensitive
     for var in err:
         assert err[var] <= 10.0 * own[var], (var, err[var], own[var])
+
+
+def test_dynamic_mooring_subclass_takes_the_python_loop():
+    """A subclass of DynamicMooring may override a step the compiled loop would skip: Python loop,
+    with the reason in the run summary (the run JSON's ``time_loop``)."""
+    from moorsim.analysis.time_domain.mooring import DynamicMooring
+
+    class Custom(DynamicMooring):
+        pass
+
+    sim, x0, rec, _, _ = _sim(_data(21.0, discard=1.0, ramp=5.0), compiled=True)
+    sim.mooring.__class__ = Custom
+    sim.run(1.0, x0, recorder=rec)
+    assert sim.summary.loop == "python: the mooring is a Custom, a subclass of DynamicMooring"

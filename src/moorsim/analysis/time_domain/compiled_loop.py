@@ -106,8 +106,8 @@ def advance_rigid(body, rad, env, wk, x, v, a, a_prev, kind, lin, qs_args, brk, 
 @njit(cache=True)
 def _lines_over_step(models, states, dyn, x0, v0, x1, t, dt, status) -> int:
     """Every line over the step (:func:`.mooring_kernels.step_lines`, one thread: numba's threads
-    over the lines, :func:`.mooring_kernels.step_lines_parallel`, were 10 to 80 times slower on the
-    2-core machine, see ``benchmarks/bench_line_threads.py``); ``x_driven <- x1``."""
+    over the lines, :func:`.mooring_kernels.step_lines_parallel`, were 3 to 90 times slower on the
+    shared 2-core machine, see ``benchmarks/bench_line_threads.py``); ``x_driven <- x1``."""
     rb, on_body, index, nsub, code, rho_inf, K, x_driven, F_line, P0, PD0, P1, FA, snaps = dyn
     bad = step_lines(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1, FA, status)
     x_driven[:] = x1

@@ -4,7 +4,11 @@
 output sample) and then hands the steps to :func:`run_compiled` if :func:`unsupported` finds
 nothing the compiled loop lacks; otherwise it steps in Python and logs why (INFO). Both loops
 compute the same step (:mod:`.body_kernels` mirrors the Python step operation for operation; the
-differences are the order of a few floating-point sums, 1e-16 relative per step).
+differences are the order of a few floating-point sums, 1e-16 relative per step). A run that
+amplifies perturbations amplifies these too: with dynamic lines that go slack and snap (the FPV
+example after ~10 s, the box barge of ``benchmarks/bench_batch.py`` in Hs 2 m after ~40 s) the
+two loops' series part as far as the Python loop's own do when its start is moved by 1e-15 m
+(``tests/test_time_domain_compiled_dynamic.py``).
 
 What the compiled loop covers now: quasi-static and linear moorings (all catenaries in one
 kernel call per Newton iteration, :func:`moorsim.system.line_forces_kernel.system_line_forces`;
@@ -51,6 +55,7 @@ from .hull_crossflow import HullCrossflow
 from .hydrostatics import LinearHydrostatics
 from .loads import FlowCoefficients, RotorThrust, WaveLoads
 from .mooring import DynamicMooring, LinearMooring, QuasiStaticMooring
+from .mooring_kernels import typed_list
 from .newton_settings import MAX_NEWTON, NEWTON_TOL
 
 LOG = logging.getLogger(__name__)
@@ -89,6 +94,8 @@ def unsupported(sim, exact_type: bool) -> str | None:
         return f"{type(sim).__name__} is a subclass of CoupledSimulation"
     m = sim.mooring
     if type(m) not in (QuasiStaticMooring, LinearMooring, DynamicMooring):
+        if isinstance(m, (QuasiStaticMooring, LinearMooring, DynamicMooring)):
+            return f"the mooring is a {type(m).__name__}, a subclass of {type(m).__mro__[1].__name__}"
         return f"{getattr(m, 'kind', type(m).__name__)} lines are not in the compiled loop yet"
     if type(m) is DynamicMooring:
         why = _dynamic_unsupported(m)
@@ -114,7 +121,7 @@ def unsupported(sim, exact_type: bool) -> str | None:
 def _dynamic_unsupported(m: DynamicMooring) -> str | None:
     """Why the lumped-mass lines of ``m`` must step in Python, or ``None``. Every scheme of the
     Python path (implicit generalized-alpha, rk4, rk2 with sub-steps) is covered; the kernels take
-    the lines as tuples, whose items must share one numba type (indexed in a loop)."""
+    the lines as numba typed lists, whose items must share one numba type."""
     if not m.models:
         return "a dynamic mooring without simulated lines"
     if m.code not in SCHEMES.values():
@@ -360,12 +367,10 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
 
 def _dynamic_args(m: DynamicMooring, dt: float) -> tuple:
     """``models, states, dyn`` of :func:`.compiled_loop.advance_dynamic` for ``m``: the line models,
-    states and snapshot buffers as tuples (numba's homogeneous tuples, indexed in the loops) of the
-    Python objects themselves (the lines advance in place), ``m._x_driven`` and ``m._F_line``
-    themselves (updated in place). Tuples, not numba typed lists: a typed list of line states
-    compiles its methods in every new process (~2 s a type), a tuple costs nothing at run time
-    (the loop is compiled, and cached on disk, once per number of lines)."""
-    models, states, snaps = tuple(m.models), tuple(m.states), tuple(m._snap)
+    states and snapshot buffers as numba typed lists of the Python objects themselves (the lines
+    advance in place; :func:`.mooring_kernels.typed_list`), ``m._x_driven`` and ``m._F_line``
+    themselves (updated in place)."""
+    models, states, snaps = typed_list(m.models), typed_list(m.states), typed_list(m._snap)
     for arr in (m._x_driven, m._F_line):
         assert arr.dtype == np.float64 and arr.flags.c_contiguous and arr.shape == (6,)
     nls = len(m.models)

@@ -10,9 +10,11 @@ the predicted pose at ``t + dt``, as in
 :meth:`.mooring.DynamicMooring._step_lines` (whose docstring says why the path starts at the
 node, not at the body's fairlead).
 
-The lines are passed as tuples (or numba typed lists, :func:`step_lines_parallel`) of
-:class:`moorsim.lines.lumped_mass.LineModel` and :class:`moorsim.lines.integrators.LineState`
-(their arrays are shared with the Python objects).
+The lines are passed as numba typed lists of :class:`moorsim.lines.lumped_mass.LineModel` and
+:class:`moorsim.lines.integrators.LineState` (their arrays are shared with the Python objects),
+built by :func:`typed_list` (whose compiled code is cached on disk: a typed list built in Python
+compiles its methods in every new process, ~2 s a type). Tuples would cost nothing at run time
+but make every kernel here compile again for each number of lines (~40 s each, cached after).
 """
 from __future__ import annotations
 
@@ -20,11 +22,34 @@ import math
 
 import numpy as np
 from numba import njit, prange
+from numba.typed import List
 
 from moorsim.lines.integrators import restore_state, snapshot_state, step_kernel
 from moorsim.lines.step_checks import I_BROKEN, I_TBROKE
 
 from .load_kernels import angular_velocity_k, rotation
+
+
+@njit(cache=True)
+def _list_of(item):
+    out = List()
+    out.append(item)
+    return out
+
+
+@njit(cache=True)
+def _append(lst, item) -> None:
+    lst.append(item)
+
+
+def typed_list(items):
+    """A numba typed list of ``items`` (one numba type, at least one item), through compiled code
+    cached on disk (:func:`_list_of`, :func:`_append`)."""
+    items = list(items)
+    out = _list_of(items[0])
+    for item in items[1:]:
+        _append(out, item)
+    return out
 
 
 @njit(cache=True)
@@ -106,9 +131,8 @@ def step_lines_parallel(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, co
                         status) -> int:
     """:func:`step_lines` with the lines shared among numba's threads (``prange``).
 
-    Not used by the compiled loop: on the 2-core machine it was 10 to 80 times slower than
-    :func:`step_lines` (``benchmarks/bench_line_threads.py``), and its loop over the lines needs
-    them as numba typed lists (the loop takes tuples, see :func:`.compiled_run._dynamic_args`)."""
+    Not used by the compiled loop: on the shared 2-core machine it was 3 to 90 times slower than
+    :func:`step_lines` (``benchmarks/bench_line_threads.py``)."""
     _kinematics(states, rb, on_body, x0, v0, x1, dt, P0, PD0, P1, FA)
     for k in prange(len(models)):
         status[k] = _one_line(models[k], states[k], t, dt, nsub, P0[k], PD0[k], FA[k], code, rho_inf)
