@@ -27,7 +27,8 @@ Geometries (all lengths in m):
 - :func:`semisubmersible`: column-stabilised floater: ``n`` vertical columns on
   a circle, optional heave plates (short wide cylinders at the keel) and
   rectangular ring pontoons between neighbouring columns, optional centre
-  column.  The parts are united by :func:`moorsim.hydro.panels.union_panels`;
+  column, and circular braces between any two points (OC4-DeepCwind's pontoons and
+  cross braces).  The parts are united by :func:`moorsim.hydro.panel_union.union_panels`;
   the ``y < 0`` side (and ``x < 0`` for an even ``n``) is then panelled as the
   mirror image of the other, so that the hull's symmetry can be used.
 - :func:`spar`: a hull of revolution about z from a profile of (radius, z)
@@ -51,19 +52,9 @@ import numpy as np
 
 from moorsim.errors import GeometryError
 from moorsim.hydro.mesh_symmetry import merged_like_symmetric, symmetry_label, with_symmetries  # noqa: F401
-from moorsim.hydro.panels import (
-    Box,
-    drop_degenerate,
-    grid_quads,
-    PointedPontoon,
-    PowerLawHull,
-    VerticalCylinder,
-    n_divisions,
-    panel_areas,
-    panel_centroids,
-    panel_normals,
-    union_panels,
-)
+from moorsim.hydro.panel_union import union_panels
+from moorsim.hydro.panels import drop_degenerate, grid_quads, n_divisions, panel_areas, panel_centroids, panel_normals
+from moorsim.hydro.primitives import Box, CircularMember, PointedPontoon, PowerLawHull, VerticalCylinder
 
 #: Number of panels along the largest horizontal dimension used when no panel size is given.
 DEFAULT_PANELS_ALONG = 16
@@ -195,7 +186,7 @@ def multihull(n_hulls: int, hull_width: float, spacing: float, length: float, dr
         Of one demihull (power-law and pointed demihulls).
     form : {"auto", "pointed"}
         ``"pointed"``: flat-bottomed, wall-sided demihulls with ends pointed in plan and
-        raked below the waterline (:class:`moorsim.hydro.panels.PointedPontoon`, all faces
+        raked below the waterline (:class:`moorsim.hydro.primitives.PointedPontoon`, all faces
         planar, so the mesh has the exact volume and waterplane at any panel size): end
         taper ``e = L (1 - Cwp)``, rake ``L (Cwp - Cb)``; needs ``0.5 <= Cb <= Cwp < 1``.
         Example, case C with its given waterplane 9.65 m2 and displacement 1094.17 kg:
@@ -241,7 +232,8 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
                     n_columns: int = 3, pontoon_width: float | None = None,
                     pontoon_height: float | None = None, heave_plate_diameter: float | None = None,
                     heave_plate_height: float | None = None, center_column_diameter: float | None = None,
-                    panel_size: float | None = None, name: str = "semisubmersible") -> cpt.Mesh:
+                    braces=(), repeat_braces: bool = False, panel_size: float | None = None,
+                    name: str = "semisubmersible") -> cpt.Mesh:
     """Immersed hull of a column-stabilised semi-submersible.
 
     Outer columns (vertical cylinders from the keel, or the heave-plate top, to
@@ -258,7 +250,7 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
 
     Panels inside the union of the members, and internal interfaces, are
     removed, and the panels crossing an intersection line are cut on it
-    (:func:`moorsim.hydro.panels.union_panels`): the surface is closed, so the
+    (:func:`moorsim.hydro.panel_union.union_panels`): the surface is closed, so the
     volume is that of the members as panelled (columns and plates are
     ``n``-gon prisms, inscribed in their circles) at any panel size.
 
@@ -275,6 +267,12 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
         Heave plate size (m); both or neither.
     center_column_diameter : float, optional
         Diameter of a central column (m).
+    braces : sequence of (start, end, diameter)
+        Circular members: end points ``[x, y, z]`` (m, body coordinates) and diameter (m).
+    repeat_braces : bool
+        Repeat every brace at each outer column: ``n_columns`` copies rotated about z by
+        ``360 / n_columns`` deg (give the braces of one sector). The mesh keeps the hull's
+        mirror symmetry if the braces (with their copies) are their own mirror image.
     panel_size : float, optional
         Target panel edge length (m); default ``overall size / 16``.
     name : str
@@ -326,14 +324,73 @@ def semisubmersible(column_diameter: float, column_spacing: float, draft: float,
             mid, d = 0.5 * (a + b), b - a
             prims.append(Box(center=(mid[0], mid[1], -T + hpt / 2), length=float(np.hypot(*d)), width=w,
                              height=hpt, heading=float(np.arctan2(d[1], d[0]))))
+    members = _brace_members(braces)
+    if repeat_braces:
+        members = [_rotated(m, 2.0 * np.pi * k / n) for k in range(n) for m in members]
+    prims += [m for m in members if m.is_immersed()]
     quads = union_panels(prims, h)
     mesh = mesh_from_panels(quads, name)
     # The hull is symmetric about y = 0 (column 0 on -x), and about x = 0 for an even number of
     # columns, but the union's panels need not be: panel the y < 0 (x < 0) side as the mirror
-    # image of the other, so that the BEM solve can use the symmetry (with_symmetries).
-    sym = with_symmetries(mesh, like="xOz+yOz" if n % 2 == 0 else "xOz")
+    # image of the other, so that the BEM solve can use the symmetry (with_symmetries). Braces
+    # keep a plane only if their set is its own mirror image in it.
+    planes = [p for p in (["xOz", "yOz"] if n % 2 == 0 else ["xOz"]) if _mirror_invariant(members, p)]
+    if not planes:
+        return mesh
+    sym = with_symmetries(mesh, like="+".join(planes))
     return cpt.Mesh(merged_like_symmetric(sym).vertices, merged_like_symmetric(sym).faces, name=name,
                     auto_clean=False, auto_check=False)
+
+
+def _brace_members(braces) -> list[CircularMember]:
+    """:class:`CircularMember` s of ``(start, end, diameter)`` braces (m), checked."""
+    members = []
+    for k, brace in enumerate(braces):
+        try:
+            start, end, diameter = brace
+            a, b = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise GeometryError(f"braces[{k}] = {brace!r}: expected (start [x, y, z], end [x, y, z], diameter), "
+                                "m") from exc
+        if a.shape != (3,) or b.shape != (3,) or not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            raise GeometryError(f"braces[{k}]: start {start!r} and end {end!r} must be finite [x, y, z] points (m)")
+        d = _positive(f"braces[{k}].diameter", diameter)
+        length = float(np.linalg.norm(b - a))
+        if length <= 1e-9 * max(d, 1.0):
+            raise GeometryError(f"braces[{k}]: start and end coincide at {a.tolist()} m (a brace needs a length)")
+        members.append(CircularMember(tuple(a), tuple(b), d / 2))
+    return members
+
+
+def _rotated(member: CircularMember, angle: float) -> CircularMember:
+    """``member`` rotated about the z axis by ``angle`` (rad)."""
+    c, s = np.cos(angle), np.sin(angle)
+
+    def turn(p):
+        return (c * p[0] - s * p[1], s * p[0] + c * p[1], p[2])
+
+    return CircularMember(turn(member.start), turn(member.end), member.radius)
+
+
+def _mirror_invariant(members: list[CircularMember], plane: str) -> bool:
+    """Whether the set of braces is its own mirror image in ``plane`` ("xOz": y -> -y, "yOz": x -> -x).
+
+    Each brace's image must be a brace of the set (either way round, same radius) to within
+    1e-9 of the braces' extent: the round-off of :func:`_rotated`, not a rounding of the input.
+    """
+    if not members:
+        return True
+    axis = {"xOz": 1, "yOz": 0}[plane]
+    ends = np.array([[m.start, m.end] for m in members], dtype=float)  # (m, 2, 3)
+    radii = np.array([m.radius for m in members])
+    tol = 1e-9 * max(1.0, float(np.abs(ends).max()))
+    image = ends.copy()
+    image[..., axis] *= -1.0
+    for k in range(len(members)):
+        gap = np.minimum(np.abs(ends - image[k]).max(axis=(1, 2)), np.abs(ends - image[k, ::-1]).max(axis=(1, 2)))
+        if not np.any((gap <= tol) & (np.abs(radii - radii[k]) <= tol)):
+            return False
+    return True
 
 
 def vertical_cylinder(radius: float, draft: float, *, panel_size: float | None = None,
