@@ -37,6 +37,11 @@ MoorDyn's (L1 1019 vs 336 kN: isolated snaps of the slack leeward chains). The 3
 ``... 10800 0.05 2e-4 semi``: moorsim 277 s wall (0.026 s/s); MoorDyn's part was stopped at
 t = 3240 s (1841 s wall, 0.57 s/s, i.e. about 6100 s for 3 h): ratio about 0.045.
 
+With the dynamic lines in the compiled coupled loop (2026-12-24, load ~3), ``python
+benchmarks/bench_coupled.py 120 0.05 2e-4 semi``: moorsim 3.0 s (Python loop, ``MOORSIM_TD_LOOP=python``,
+ratio 0.034) against 0.9 s (compiled, 380 us a step, ratio 0.009; MoorDyn 88-107 s), the same
+tension table.
+
 Leeward snaps (900 s at dt 0.05 s, seed 1, statistics over 200-830 s, measured with scratch
 scripts on 2026-12-12): they come from the damping model, not from the coupling or the seabed.
 Undamped moorsim: leeward maxima 336-715 kN, 22 samples (0.1 s) above 250 kN; MoorDyn (zeta 1) on

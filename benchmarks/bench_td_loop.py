@@ -27,6 +27,21 @@ step in both; motions equal to 8.7e-9 of the scale (sway, roll, yaw: 1e-14 m / r
 compiled loop: three catenary solves of the nine lines (one per Newton iteration, ~65 us each
 at that load), the 200-component wave sum (~25 us) and the rest.
 
+Dynamic lines (2026-12-24, 2 cores shared, load average 2.5-3.4), compiled loop of
+:func:`moorsim.analysis.time_domain.compiled_loop.advance_dynamic` against the Python loop:
+
+- the box of ``bench_batch.py`` in Hs 1 m (a copy of ``box:dynamic`` with ``hs: 1.0``), 1200 s at
+  dt 0.2 s: 715-1229 us a step in Python, 150-181 us compiled, ratio 4.5-7.8 (run wall time);
+  motions equal to 1e-12 m, tensions to 1.7e-12 of the scale;
+- ``box:dynamic 1200`` (Hs 2 m): 4885-5504 us against 3997-4540 us, ratio 1.2: the lines take
+  most of a step once they go slack and snap (after ~40 s; the series of the two loops then part,
+  as the Python loop's own do for a 1e-15 m change of the start);
+- ``examples/fpv_pentamaran.yaml 600`` (four 40-element wires, dt 0.05 s): 6969 us against
+  5377 us, ratio 1.3: the implicit wires sub-step their 0.05 s step ~45 times (130-180 force
+  evaluations, 70-100 factorisations and ~20 rejected sub-steps per body step and line, from
+  their ``ctrl`` counters): the line integrator, not the loop, is the cost there. The series part
+  after ~10 s, as above.
+
 The main job end to end, 3 h of the semi (``moorsim run`` of examples/semi_fowt.yaml reduced to
 one seed, no variants, decay, damaged case or restoring curves; warm caches): 13 min 12 s wall,
 301 s user CPU before (main at 820702c, Python loop, load 5-8, 38 % of a core), 1 min 09 s
