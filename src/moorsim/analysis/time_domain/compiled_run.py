@@ -43,7 +43,7 @@ import numpy as np
 from moorsim.conventions import DOF_NAMES
 from moorsim.errors import InstabilityError
 from moorsim.lines.catenary import DEFAULT_TOL
-from moorsim.lines.integrators import SCHEMES, new_snapshot_buffer
+from moorsim.lines.integrators import SCHEMES
 from moorsim.lines.line_dynamics import _raise_status
 from moorsim.lines.lumped_mass import P_VMAX
 
