@@ -15,6 +15,9 @@ on a shared machine the figures are noisy.
 
 Run:  python benchmarks/bench_td_loop.py [case.yaml=examples/semi_fowt.yaml] [duration_s=1800]
 
+``case`` may also be ``box:dynamic`` or ``box:quasi-static``: the box barge of ``bench_batch.py``
+(four 360 m chains of 20 elements, JONSWAP Hs 2 m, dt 0.2 s) with those lines.
+
 Measured 2026-12-16 (2 cores shared, load average 2.1-2.3), ``python benchmarks/bench_td_loop.py
 examples/semi_fowt.yaml 900``: Python loop 27.04 s run wall time for 9000 steps (3004 us a step,
 set-up and output included), compiled loop 5.26 s (585 us), ratio 5.1; 2.92 Newton iterations a
@@ -23,6 +26,21 @@ step in both; motions equal to 8.7e-9 of the scale (sway, roll, yaw: 1e-14 m / r
 (``python -m cProfile -m moorsim.cli run``, 1800 s, load ~4.5) puts 389 us a step inside the
 compiled loop: three catenary solves of the nine lines (one per Newton iteration, ~65 us each
 at that load), the 200-component wave sum (~25 us) and the rest.
+
+Dynamic lines (2026-12-24, 2 cores shared, load average 2.5-3.4), compiled loop of
+:func:`moorsim.analysis.time_domain.compiled_loop.advance_dynamic` against the Python loop:
+
+- the box of ``bench_batch.py`` in Hs 1 m (a copy of ``box:dynamic`` with ``hs: 1.0``), 1200 s at
+  dt 0.2 s: 715-1229 us a step in Python, 150-181 us compiled, ratio 4.5-7.8 (run wall time);
+  motions equal to 1e-12 m, tensions to 1.7e-12 of the scale;
+- ``box:dynamic 1200`` (Hs 2 m): 4885-5504 us against 3997-4540 us, ratio 1.2: the lines take
+  most of a step once they go slack and snap (after ~40 s; the series of the two loops then part,
+  as the Python loop's own do for a 1e-15 m change of the start);
+- ``examples/fpv_pentamaran.yaml 600`` (four 40-element wires, dt 0.05 s): 6969 us against
+  5377 us, ratio 1.3: the implicit wires sub-step their 0.05 s step ~45 times (130-180 force
+  evaluations, 70-100 factorisations and ~20 rejected sub-steps per body step and line, from
+  their ``ctrl`` counters): the line integrator, not the loop, is the cost there. The series part
+  after ~10 s, as above.
 
 The main job end to end, 3 h of the semi (``moorsim run`` of examples/semi_fowt.yaml reduced to
 one seed, no variants, decay, damaged case or restoring curves; warm caches): 13 min 12 s wall,
@@ -50,11 +68,22 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def reduced(path: Path, duration: float) -> dict:
-    data = yaml.safe_load(path.read_text())
+    if str(path).startswith("box:"):
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from bench_batch import box_case
+
+        data = box_case(duration, str(path)[4:], 1)
+    else:
+        data = yaml.safe_load(path.read_text())
     td = data["analyses"]["time_domain"]
     td.update(duration=float(duration), seeds=[td.get("seeds", [1])[0]], variants=False)
+    td["discard"] = min(float(td.get("discard", 0.0)), 0.5 * float(duration))  # must be shorter than the run
     td.pop("decay", None)
-    td["sea_states"] = td["sea_states"][:1]
+    # the time domain's own sea states, else the frequency analysis's (Case.sea_states), else the
+    # top-level environment (left as it is: one sea state)
+    seas = td.get("sea_states") or (data["analyses"].get("frequency") or {}).get("sea_states")
+    if seas:
+        td["sea_states"] = seas[:1]
     td.pop("conditions", None)
     if isinstance(td.get("lines"), list):
         td["lines"] = td["lines"][0]

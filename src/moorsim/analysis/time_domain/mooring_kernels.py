@@ -4,13 +4,17 @@ Given the fairlead motion over a step, the lumped-mass lines of a coupled run ar
 :func:`step_lines` advances every line with the line integrator's own kernel
 (:func:`moorsim.lines.integrators.step_kernel`: generalized-alpha or RK sub-steps) without
 returning to Python; :func:`step_lines_parallel` does the same with one numba thread per line
-(``prange``). The fairlead of each line moves with the constant acceleration that carries it
-from where its node is at ``t`` to the fairlead of the predicted pose at ``t + dt``, as in
+(``prange``; not used by the loop, slower on two cores). The fairlead of each line moves with
+the constant acceleration that carries it from where its node is at ``t`` to the fairlead of
+the predicted pose at ``t + dt``, as in
 :meth:`.mooring.DynamicMooring._step_lines` (whose docstring says why the path starts at the
 node, not at the body's fairlead).
 
 The lines are passed as numba typed lists of :class:`moorsim.lines.lumped_mass.LineModel` and
-:class:`moorsim.lines.integrators.LineState` (their arrays are shared with the Python objects).
+:class:`moorsim.lines.integrators.LineState` (their arrays are shared with the Python objects),
+built by :func:`typed_list` (whose compiled code is cached on disk: a typed list built in Python
+compiles its methods in every new process, ~2 s a type). Tuples would cost nothing at run time
+but make every kernel here compile again for each number of lines (~40 s each, cached after).
 """
 from __future__ import annotations
 
@@ -18,11 +22,34 @@ import math
 
 import numpy as np
 from numba import njit, prange
+from numba.typed import List
 
 from moorsim.lines.integrators import restore_state, snapshot_state, step_kernel
 from moorsim.lines.step_checks import I_BROKEN, I_TBROKE
 
 from .load_kernels import angular_velocity_k, rotation
+
+
+@njit(cache=True)
+def _list_of(item):
+    out = List()
+    out.append(item)
+    return out
+
+
+@njit(cache=True)
+def _append(lst, item) -> None:
+    lst.append(item)
+
+
+def typed_list(items):
+    """A numba typed list of ``items`` (one numba type, at least one item), through compiled code
+    cached on disk (:func:`_list_of`, :func:`_append`)."""
+    items = list(items)
+    out = _list_of(items[0])
+    for item in items[1:]:
+        _append(out, item)
+    return out
 
 
 @njit(cache=True)
@@ -102,7 +129,10 @@ def step_lines(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_i
 @njit(cache=True, parallel=True)
 def step_lines_parallel(models, states, rb, on_body, x0, v0, x1, t, dt, nsub, code, rho_inf, P0, PD0, P1, FA,
                         status) -> int:
-    """:func:`step_lines` with the lines shared among numba's threads (``prange``)."""
+    """:func:`step_lines` with the lines shared among numba's threads (``prange``).
+
+    Not used by the compiled loop: on the shared 2-core machine it was 3 to 90 times slower than
+    :func:`step_lines` (``benchmarks/bench_line_threads.py``)."""
     _kinematics(states, rb, on_body, x0, v0, x1, dt, P0, PD0, P1, FA)
     for k in prange(len(models)):
         status[k] = _one_line(models[k], states[k], t, dt, nsub, P0[k], PD0[k], FA[k], code, rho_inf)
