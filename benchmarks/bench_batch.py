@@ -17,6 +17,14 @@ shared machine the efficiency is only as good as the cores left free by others (
 L on C cores, two workers get roughly min(2, C * 2 / (L + 2)) cores).
 
 Run:  python benchmarks/bench_batch.py [duration_s=600] [lines=dynamic|quasi-static] [runs=8]
+      python benchmarks/bench_batch.py semi [runs=8]
+
+``semi``: the semi FOWT study's own runs instead (``examples/semi_fowt.yaml``: three-hour
+quasi-static runs in the rated sea, the first ``runs`` seeds of the base case; no variants,
+decay or fatigue). Its tasks cost the same each; the box barge's dynamic runs do not (a seed
+whose chains go slack sub-steps them many times more: 0.5 to 15.6 s for the same 600 s), and
+since the compiled loop took over dynamic lines a 600 s box run is a few seconds, so the fixed
+costs (cluster start, the workers' imports) weigh on the box batch more than on a real study.
 """
 from __future__ import annotations
 
@@ -69,18 +77,39 @@ def _task_phase(log: Path) -> float:
     return (max(stamps) - min(stamps)).total_seconds() if len(stamps) > 1 else float("nan")
 
 
+def semi_case(runs: int) -> dict:
+    """The semi FOWT example reduced to ``runs`` seeds of its rated sea, base case only (plain data)."""
+    import yaml
+
+    data = yaml.safe_load((Path(__file__).resolve().parents[1] / "examples" / "semi_fowt.yaml").read_text())
+    td = data["analyses"]["time_domain"]
+    td.update(seeds=list(range(1, runs + 1)), variants=False)
+    td.pop("decay", None)
+    td["sea_states"] = td["sea_states"][:1]
+    data["analyses"] = {"time_domain": td}
+    for key in ("variants", "design"):
+        data.pop(key, None)
+    return data
+
+
 def main() -> None:
-    duration = float(sys.argv[1]) if len(sys.argv) > 1 else 600.0
-    lines = sys.argv[2] if len(sys.argv) > 2 else "dynamic"
-    runs = int(sys.argv[3]) if len(sys.argv) > 3 else 8
+    semi = len(sys.argv) > 1 and sys.argv[1] == "semi"
+    if semi:
+        runs = int(sys.argv[2]) if len(sys.argv) > 2 else 8
+    else:
+        duration = float(sys.argv[1]) if len(sys.argv) > 1 else 600.0
+        lines = sys.argv[2] if len(sys.argv) > 2 else "dynamic"
+        runs = int(sys.argv[3]) if len(sys.argv) > 3 else 8
     from moorsim.analysis.frequency_database import case_database
     from moorsim.jobs.run import run_case
     from moorsim.case.validation import case_from_dict
 
-    case = case_from_dict(box_case(duration, lines, runs))
+    case = case_from_dict(semi_case(runs) if semi else box_case(duration, lines, runs))
     case_database(case, progress=False)  # the BEM once, cached: both batches load it
     root = Path(tempfile.mkdtemp(prefix="bench_batch_"))
-    print(f"{runs} runs of {duration:g} s, {lines} lines, dt 0.2 s; {os.cpu_count()} cores; results in {root}")
+    what = (f"{runs} three-hour quasi-static semi runs" if semi else
+            f"{runs} runs of {duration:g} s, {lines} lines, dt 0.2 s")
+    print(f"{what}; {os.cpu_count()} cores; results in {root}")
     times: dict[int, tuple[float, float]] = {}
     for n in (1, 2):
         out = root / f"w{n}"
