@@ -373,7 +373,8 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
              "wall_time_s": time.perf_counter() - t0, "broken": summ.broken,
              "fairlead_mismatch_m": summ.fairlead_mismatch, "newton_iterations": summ.newton_iterations,
              "unconverged_steps": summ.unconverged_steps, "time_loop": summ.loop,
-             "line_solves": sim.line_solves, "line_solve_offset_m": summ.line_solve_offset,
+             "line_solves": sim.line_solves if getattr(sim.mooring, "kind", "") == "quasi-static" else None,
+             "line_solve_offset_m": summ.line_solve_offset,
              "steps": summ.steps, "line_resteps": summ.line_resteps, "equilibrium": x0.tolist(),
              "input_fingerprint": fingerprint}
     if file is not None:
