@@ -11,10 +11,11 @@ two loops' series part as far as the Python loop's own do when its start is move
 (``tests/test_time_domain_compiled_dynamic.py``).
 
 What the compiled loop covers now: quasi-static and linear moorings (all catenaries in one
-kernel call per Newton iteration, :func:`moorsim.system.line_forces_kernel.system_line_forces`;
-no extra solve at the end of the step: the outputs are those of the last iterate, which differs
-from the converged pose by the last Newton correction, ``dt^2/4 |da|`` with ``|da| <= 1e-7 (1 +
-|a|)``), line breaks of quasi-static transients, the linear hydrostatics of
+kernel call, :func:`moorsim.system.line_forces_kernel.system_line_forces`: once a step at the
+predicted pose, corrected with the mooring stiffness in the Newton iteration, with
+``line_solves: step``; at every Newton iterate with ``iteration``, where the outputs are those of
+the last iterate, which differs from the converged pose by the last Newton correction,
+``dt^2/4 |da|`` with ``|da| <= 1e-7 (1 + |a|)``), line breaks of quasi-static transients, the linear hydrostatics of
 :class:`.hydrostatics.LinearHydrostatics`, state-space (sparse), convolution or no radiation
 memory, linear, quadratic and wave-drift damping, first-order and drift waves, wind on
 coefficient tables and a rotor (series computed before the loop), current on coefficient
