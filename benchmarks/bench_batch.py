@@ -78,17 +78,14 @@ def _task_phase(log: Path) -> float:
 
 
 def semi_case(runs: int) -> dict:
-    """The semi FOWT example reduced to ``runs`` seeds of its rated sea, base case only (plain data)."""
-    import yaml
+    """The semi FOWT example reduced to ``runs`` seeds of its rated sea, base case only, no design
+    checks (plain data; :func:`bench_td_loop.reduced` with more seeds)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_td_loop import reduced
 
-    data = yaml.safe_load((Path(__file__).resolve().parents[1] / "examples" / "semi_fowt.yaml").read_text())
-    td = data["analyses"]["time_domain"]
-    td.update(seeds=list(range(1, runs + 1)), variants=False)
-    td.pop("decay", None)
-    td["sea_states"] = td["sea_states"][:1]
-    data["analyses"] = {"time_domain": td}
-    for key in ("variants", "design"):
-        data.pop(key, None)
+    data = reduced(Path(__file__).resolve().parents[1] / "examples" / "semi_fowt.yaml", None)
+    data["analyses"]["time_domain"]["seeds"] = list(range(1, runs + 1))
+    data.pop("design", None)
     return data
 
 

@@ -67,7 +67,10 @@ from moorsim.case.validation import case_from_dict
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def reduced(path: Path, duration: float) -> dict:
+def reduced(path: Path, duration: float | None) -> dict:
+    """The case at ``path`` (or ``box:LINES``, the box barge of ``bench_batch.py``) reduced to its
+    first sea state and seed, intact, no variants or decay (plain data); ``duration`` (s)
+    replaces the run's (``None``: the case's own; the box needs one)."""
     if str(path).startswith("box:"):
         sys.path.insert(0, str(Path(__file__).resolve().parent))
         from bench_batch import box_case
@@ -76,7 +79,8 @@ def reduced(path: Path, duration: float) -> dict:
     else:
         data = yaml.safe_load(path.read_text())
     td = data["analyses"]["time_domain"]
-    td.update(duration=float(duration), seeds=[td.get("seeds", [1])[0]], variants=False)
+    duration = float(td.get("duration", 3600.0) if duration is None else duration)
+    td.update(duration=duration, seeds=[td.get("seeds", [1])[0]], variants=False)
     td["discard"] = min(float(td.get("discard", 0.0)), 0.5 * float(duration))  # must be shorter than the run
     td.pop("decay", None)
     # the time domain's own sea states, else the frequency analysis's (Case.sea_states), else the

@@ -13,18 +13,25 @@ fatigue, design checks or other analyses. Used for the end-to-end comparison in 
 
 Run:  python benchmarks/reduce_to_one_run.py CASE.yaml OUT.yaml
 """
+from __future__ import annotations
 
-import sys, yaml
-src, dst = sys.argv[1], sys.argv[2]
-d = yaml.safe_load(open(src))
-a = d["analyses"]
-td = a["time_domain"]
-td.update(seeds=[td.get("seeds", [1])[0]], variants=False)
-td.pop("decay", None)
-td["sea_states"] = td["sea_states"][:1]
-td.pop("conditions", None)
-d["analyses"] = {"time_domain": td}
-for k in ("variants", "design", "fatigue"):
-    d.pop(k, None)
-yaml.safe_dump(d, open(dst, "w"), sort_keys=False)
-print(dst, td["duration"], td["lines"], td["seeds"])
+import sys
+from pathlib import Path
+
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_td_loop import reduced  # noqa: E402
+
+
+def main() -> None:
+    src, dst = Path(sys.argv[1]), Path(sys.argv[2])
+    data = reduced(src, None)
+    data.pop("design", None)  # no design checks (and so no fatigue runs): the run itself, end to end
+    td = data["analyses"]["time_domain"]
+    dst.write_text(yaml.safe_dump(data, sort_keys=False))
+    print(dst, td["duration"], td["lines"], td["seeds"])
+
+
+if __name__ == "__main__":
+    main()
