@@ -2,7 +2,8 @@
 
 The symmetric solve (half or quarter of the influence matrices, block-circulant LU) must
 give the coefficients of a plain solve of the same panels to round-off (checked at 1e-6
-of each quantity's largest value); the symmetric mesh must be the same surface (volume,
+of each quantity's largest value; 1e-5 for the finite-depth infinite-frequency added mass,
+whose Green function Capytaine fits afresh at each call); the symmetric mesh must be the same surface (volume,
 wetted and waterplane areas: closed forms for the box); the cache key must tell the
 symmetric mesh from the plain one. The speed-up is measured in
 ``benchmarks/bench_bem_symmetry.py`` (tests never time).
@@ -91,7 +92,12 @@ def test_symmetric_solve_gives_the_plain_solve_coefficients(hull):
         a, b = runs[0][v].values, runs[1][v].values
         scale = np.nanmax(np.abs(b))
         assert scale > 0.0
-        assert np.nanmax(np.abs(a - b)) <= 1e-6 * scale, v
+        # In finite depth Capytaine's infinite-frequency Green function comes from a Prony fit
+        # that differs from call to call: the plain solve repeated gives added_mass_inf
+        # 1.4e-7 to 4.1e-7 apart, the symmetric one 5.6e-8 to 1.4e-6 from it (six calls;
+        # the 1e-6 bound failed once in CI), so that quantity is held at 1e-5.
+        tol = 1e-5 if (v == "added_mass_inf" and np.isfinite(kw["water_depth"])) else 1e-6
+        assert np.nanmax(np.abs(a - b)) <= tol * scale, v
 
 
 def test_cache_key_tells_the_symmetric_mesh(monkeypatch):
