@@ -144,3 +144,26 @@ def test_bad_kind_and_options_named_before_the_run():
     with pytest.raises(CaseError, match=r"paper_tables\[0\] 'x'.options.force_unit = 'lbf'"):
         check_paper_tables(case)
     assert {"motion_statistics", "fairlead_statistics"} <= set(table_kinds())
+
+
+def test_round_off_lengths_and_angles_print_as_zero():
+    """3e-15 deg of yaw in a collinear sea is round-off, not a result: Markdown and HTML show 0
+    (by the header's unit or the row's unit cell); forces and real small angles keep their digits."""
+    from moorsim.report.html.paper_section import paper_section
+    from moorsim.report.paper import Table
+
+    t = Table("motions", "Motions", ["DOF", "unit", "mean", "max (kN)"],
+              [["yaw", "deg", 3e-15, 2e-15], ["surge", "m", -12.5, 1e-12], ["pitch", "deg", 2.4e-6, None]])
+    md = t.to_markdown()
+    assert "| yaw | deg | 0 | 2e-15 |" in md      # the kN column is not a length: printed as it is
+    assert "| surge | m | -12.5 | 1e-12 |" in md
+    assert "| pitch | deg | 2.4e-06 | - |" in md
+
+    class Results:
+        paper_tables = {"tables": [{"name": "m", "status": "ok", "tables": [
+            {"name": "motions", "columns": t.columns, "rows": t.as_records()}]}]}
+
+    html_table = paper_section(Results()).blocks[0]
+    texts = [[c.text for c in row] for row in html_table.rows]
+    assert texts[0][2] == "0" and texts[0][3] != "0"
+    assert texts[2][2] == "2.4e-06"

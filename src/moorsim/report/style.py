@@ -13,7 +13,25 @@ from typing import Iterable
 
 import numpy as np
 
-__all__ = ["force_unit", "legend", "moment_unit", "scaled_unit", "series_styles", "spectrum_unit"]
+__all__ = ["force_unit", "header_unit", "is_round_off", "legend", "moment_unit", "scaled_unit", "series_styles",
+           "spectrum_unit"]
+
+#: lengths and angles below this are printed as 0: round-off of a symmetric system (1e-15 m of
+#: sway, 3e-15 deg of yaw in a collinear sea), not a result
+ROUND_OFF = {"m": 1e-9, "deg": 1e-9, "m/m": 1e-9, "deg/m": 1e-9, "rad": 1e-11}
+
+
+def is_round_off(x: float, unit: str) -> bool:
+    """True if ``x`` (in ``unit``) is a length or angle too small to be a result (:data:`ROUND_OFF`)."""
+    return abs(x) < ROUND_OFF.get(unit, 0.0)
+
+
+def header_unit(header: str) -> str:
+    """The unit in a column header's last parentheses: ``"mean (deg)"`` -> ``"deg"``; ``""`` if none."""
+    h = header.rstrip()
+    if not h.endswith(")") or "(" not in h:
+        return ""
+    return h[h.rindex("(") + 1:-1].strip()
 
 #: (factor to multiply SI values by, prefix), largest first
 _PREFIXES = ((1e-6, "M"), (1e-3, "k"), (1.0, ""))

@@ -14,16 +14,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable
 
-from ..style import scaled_unit
+from ..style import is_round_off, scaled_unit
 
 __all__ = ["Cell", "Figure", "Missing", "Note", "Pre", "Section", "Table", "cell", "fmt_number", "text_cell"]
 
 #: units shown with an SI prefix (k, M) picked by magnitude: forces, moments and stiffnesses
 _SCALED = {"N", "N m", "Pa", "N/m", "N/rad", "N m/m", "N m/rad"}
-
-
-#: lengths and angles below this print as 0: round-off of a symmetric system (1e-15 m of sway), not a result
-_TINY = {"m": 1e-9, "deg": 1e-9, "m/m": 1e-9, "deg/m": 1e-9, "rad": 1e-11}
 
 
 def fmt_number(v: Any, unit: str = "", digits: int = 4) -> tuple[str, str]:
@@ -45,7 +41,7 @@ def fmt_number(v: Any, unit: str = "", digits: int = 4) -> tuple[str, str]:
         return "–", unit
     if math.isinf(x):
         return ("∞" if x > 0 else "−∞"), unit
-    if abs(x) < _TINY.get(unit, 0.0):
+    if is_round_off(x, unit):
         return "0", unit
     if unit in _SCALED:
         fac, u = scaled_unit([x], unit)

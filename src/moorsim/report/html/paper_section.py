@@ -1,6 +1,7 @@
 """Report section: the paper-layout comparison tables (``paper/tables.json``)."""
 from __future__ import annotations
 
+from ..paper.table import cell_units
 from .blocks import Missing, Note, Section, Table, cell, text_cell
 
 __all__ = ["paper_section"]
@@ -27,10 +28,11 @@ def paper_section(results) -> Section:
             for r in tab.get("rows", []):
                 vals = [r.get(c) for c in cols] if isinstance(r, dict) else list(r)
                 cells = []
-                for c, v in zip(cols, vals):
+                for c, v, u in zip(cols, vals, cell_units(cols, vals)):
                     if isinstance(v, (int, float)) and not isinstance(v, bool):
                         # already in the unit of the header (kN, ...) or of the row's 'unit' cell: as given
-                        cells.append(cell(v, digits=5))
+                        # (the unit only tells round-off, 3e-15 deg of yaw, from a result)
+                        cells.append(cell(v, unit=u, digits=5, show_unit=False))
                     else:
                         cells.append(text_cell(v))
                 t.add(cells)

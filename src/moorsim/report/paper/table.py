@@ -7,11 +7,22 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["Table", "format_cell"]
+from moorsim.report.style import header_unit, is_round_off
+
+__all__ = ["Table", "cell_units", "format_cell"]
 
 
-def format_cell(value: Any, digits: int = 5) -> str:
-    """A cell as text: numbers to ``digits`` significant figures, missing values as ``-``."""
+def cell_units(columns: list[str], row: list[Any]) -> list[str]:
+    """The unit of each cell of a row: its column header's, else the row's ``unit`` cell's."""
+    row_unit = ""
+    if "unit" in columns and isinstance(row[columns.index("unit")], str):
+        row_unit = row[columns.index("unit")].strip()
+    return [header_unit(c) or row_unit for c in columns]
+
+
+def format_cell(value: Any, digits: int = 5, unit: str = "") -> str:
+    """A cell as text: numbers to ``digits`` significant figures, missing values as ``-``;
+    a length or angle (``unit`` m, deg, ...) of round-off size as ``0``."""
     if value is None:
         return "-"
     if isinstance(value, bool):
@@ -19,7 +30,9 @@ def format_cell(value: Any, digits: int = 5) -> str:
     if isinstance(value, int):
         return str(value)
     if isinstance(value, float):
-        return f"{value:.{digits}g}" if math.isfinite(value) else "-"
+        if not math.isfinite(value):
+            return "-"
+        return "0" if is_round_off(value, unit) else f"{value:.{digits}g}"
     return str(value)
 
 
@@ -69,7 +82,8 @@ class Table:
         out.append("| " + " | ".join(self.columns) + " |")
         out.append("|" + "|".join("---" for _ in self.columns) + "|")
         for r in self.rows:
-            out.append("| " + " | ".join(format_cell(c) for c in r) + " |")
+            out.append("| " + " | ".join(format_cell(c, unit=u) for c, u in zip(r, cell_units(self.columns, r)))
+                       + " |")
         if self.notes:
             out.append("")
             out += [f"- {n}" for n in self.notes]
