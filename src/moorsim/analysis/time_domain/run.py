@@ -242,6 +242,47 @@ def heading_flags(time: np.ndarray, yaw: np.ndarray, t0: float, band_deg: float)
             f"(largest excursion {float(np.max(np.abs(dev))):.0f} deg)"]
 
 
+#: a staggered coupling error above this fraction of a line's mean tension flags the run
+COUPLING_FORCE_FRACTION = 0.1
+
+
+def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float],
+                   iterations: int, broken: dict | None = None) -> list[str]:
+    """``coupling_error`` flag of a run with lumped-mass lines whose fairleads lagged the body.
+
+    The lines are stepped with the predicted fairlead motion; the body step then corrects the
+    pose, and the lines start the next step from where they were driven, ``mismatch`` (m, the
+    run's largest) away from the body's fairlead. The line takes that jump on its fairlead
+    element, of axial stiffness ``EA / l``: a force error ``EA / l * mismatch`` (N). Above
+    :data:`COUPLING_FORCE_FRACTION` of the line's mean tension the error is of the size of the
+    dynamic tension itself, and it feeds energy in: the run goes unstable (a 2-step tension
+    oscillation growing into slack-snap; measured on a box barge on four 76 mm chains at dt
+    0.2 s, Hs 2 m: mismatch 0.032 m, tension 300 -> 1100 kN; 2.6e-4 m and bounded in Hs 1 m).
+    Empty for quasi-static lines; tension-table lines (no single EA) and lines that broke
+    (``broken``: name -> time) are not judged.
+    """
+    if getattr(mooring, "kind", "") != "dynamic" or not mismatch > 0.0:
+        return []
+    worst = None
+    for name, m in zip(mooring.sim_names, mooring.models):
+        ea, l0 = float(m.ea[-1]), float(m.l0[-1])
+        mean = tension_mean.get(name, 0.0)
+        if (broken and name in broken) or m.tab_start[-1] > m.tab_start[-2]:
+            continue
+        if not (ea > 0.0 and l0 > 0.0 and mean > 0.0):
+            continue
+        ratio = ea / l0 * mismatch / mean
+        if ratio > COUPLING_FORCE_FRACTION and (worst is None or ratio > worst[1]):
+            worst = (name, ratio, ea / l0 * mismatch)
+    if worst is None:
+        return []
+    name, ratio, force = worst
+    remedy = "a smaller dt" + (" or coupling_iterations > 1" if iterations <= 1 else "")
+    return [f"coupling_error: fairleads {mismatch:.3g} m from the body's; on {name} that is {force / 1e3:.4g} kN "
+            f"(EA/l of its fairlead element x mismatch), {100 * ratio:.0f} % of its mean tension "
+            f"(> {100 * COUPLING_FORCE_FRACTION:.0f} %): the staggered line-body step is not resolved; use {remedy}"]
+
+
 def run_time_domain(model: Case | MooringSystem, config: TimeDomainConfig, environment: TimeDomainEnvironment | None,
                     database: xr.Dataset, out_dir: str | Path | None = None,
                     progress: ProgressHook | bool | None = None, *, resume: bool = False) -> dict[str, Any]:
@@ -363,6 +404,10 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
     st = statistics(ds, t_stats)
     table = fairlead_table(st, config.report_lines)
     flags = heading_flags(ds["time"].values, ds["motion"].values[:, 5], t_stats, config.heading_band_deg)
+    keep = ds["time"].values >= t_stats
+    means = {n: float(np.mean(ds["tension"].values[keep, k])) for k, n in enumerate(names)} if np.any(keep) else {}
+    flags += coupling_flags(sim.mooring, summ.fairlead_mismatch, means, config.coupling_iterations,
+                            summ.broken)
     for f in flags:
         LOG.warning("time domain %s: %s; its statistics are not a valid design result", label, f)
     entry = {"condition": cond.label, "lines_model": config.lines, "seed": int(seed), "flags": flags,
