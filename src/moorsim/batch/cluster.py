@@ -125,16 +125,31 @@ class DaskExecutor:
         futures: dict[str, Any] = {}
         by_future: dict[str, str] = {}
         self.client.subscribe_topic(TOPIC, lambda ev: monitor.event(ev[1] if isinstance(ev, tuple) else ev))
+
+        def submit(t: TaskSpec) -> None:
+            kwargs = dict(t.kwargs)
+            kwargs.update({name: futures[dep] for name, dep in t.deps.items()})
+            # databases first (everything waits on them), then the longest tasks first
+            priority = 10**9 if t.kind == "database" else int(min(t.weight, 10**8))
+            fut = self.client.submit(call, t.key, t.fn, t.args, kwargs, key=f"moorsim-{batch}-{t.key}",
+                                     pure=False, priority=priority)
+            futures[t.key] = fut
+            by_future[fut.key] = t.key
+
         try:
+            # The tasks that need a database are submitted once it is on every worker: Dask
+            # places a task where its inputs are, so with the database on the one worker that
+            # made it every run would queue there and reach the others only by work stealing
+            # (8 semi runs on 2 workers: the last one idled about 2 s for it).
+            later = _needing(tasks, {t.key for t in tasks if t.kind == "database"})
             for t in tasks:
-                kwargs = dict(t.kwargs)
-                kwargs.update({name: futures[dep] for name, dep in t.deps.items()})
-                # databases first (everything waits on them), then the longest tasks first
-                priority = 10**9 if t.kind == "database" else int(min(t.weight, 10**8))
-                fut = self.client.submit(call, t.key, t.fn, t.args, kwargs, key=f"moorsim-{batch}-{t.key}",
-                                         pure=False, priority=priority)
-                futures[t.key] = fut
-                by_future[fut.key] = t.key
+                if t.key not in later:
+                    submit(t)
+            if later:
+                self._spread([futures[t.key] for t in tasks if t.kind == "database"])
+                for t in tasks:
+                    if t.key in later:
+                        submit(t)
             out: dict[str, Outcome] = {}
             for fut, res in as_completed(list(futures.values()), with_results=True, raise_errors=False):
                 key = by_future[fut.key]
@@ -149,6 +164,26 @@ class DaskExecutor:
                 self.client.unsubscribe_topic(TOPIC)
             except Exception:  # the client may be closing
                 pass
+
+
+    def _spread(self, shared: list) -> None:
+        """Wait for ``shared`` and copy it to every worker (a failed copy only costs balance)."""
+        from distributed import wait
+
+        wait(shared)
+        try:
+            self.client.replicate(shared)
+        except Exception as exc:  # a worker gone meanwhile: its tasks are placed elsewhere anyway
+            LOG.debug("database not copied to every worker: %s", exc)
+
+
+def _needing(tasks: list[TaskSpec], keys: set[str]) -> set[str]:
+    """The tasks that need one of ``keys``, directly or through another task (tasks in order)."""
+    out: set[str] = set()
+    for t in tasks:
+        if any(dep in keys or dep in out for dep in t.deps.values()):
+            out.add(t.key)
+    return out
 
 
 @contextmanager
