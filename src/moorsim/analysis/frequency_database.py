@@ -114,8 +114,9 @@ def case_database(case: Case, base_dir: str | Path | None = None, progress: bool
             cache_dir=None if hydro.cache_dir is None else _resolve(hydro.cache_dir, base_dir), progress=progress)
         wall = time.perf_counter() - t0
         db.attrs["source"] = f"capytaine BEM of hull {hydro.hull.type!r}"
-        for k, v in mesh_summary(mesh).items():
-            db.attrs[f"mesh_summary_{k}"] = v
+        if "mesh_summary_panels" not in db.attrs:  # a cache file written before the summary was stored in it
+            for k, v in mesh_summary(mesh).items():
+                db.attrs[f"mesh_summary_{k}"] = v
         # compute_database stores the BEM time of the run that made the file: say if this call used the cache
         db.attrs["loaded_from_cache"] = int(wall < 0.5 * float(db.attrs.get("bem_wall_time_s", 0.0)))
     elif hydro.database is not None:

@@ -32,6 +32,7 @@ from moorsim.errors import CaseError
 import moorsim.hydro.bem as bem  # the module (tests patch its run_bem), not the package's namespace
 from moorsim.hydro.layout import COMPLEX_VARIABLES, LAYOUT_VERSION
 from moorsim.hydro.mesh_symmetry import symmetry_label, with_symmetries
+from moorsim.hydro.meshes import mesh_summary
 
 
 def default_cache_dir() -> Path:
@@ -145,8 +146,9 @@ def compute_database(mesh: cpt.Mesh, omega: Sequence[float], headings_deg: Seque
     Returns
     -------
     xarray.Dataset
-        The database; ``attrs['cache_key']`` is the input hash and
-        ``attrs['cache_file']`` the file it is stored in.
+        The database; ``attrs['cache_key']`` is the input hash,
+        ``attrs['cache_file']`` the file it is stored in and ``attrs['mesh_summary_*']``
+        the mesh's :func:`~moorsim.hydro.meshes.mesh_summary`.
     """
     inputs = dict(omega=np.sort(np.asarray(omega, dtype=float)), headings_deg=np.asarray(headings_deg, float),
                   rho=rho, g=g, water_depth=water_depth, reference_point=reference_point, mass=mass,
@@ -170,6 +172,10 @@ def compute_database(mesh: cpt.Mesh, omega: Sequence[float], headings_deg: Seque
                      infinite_frequency=infinite_frequency, mean_drift=mean_drift, n_theta=n_theta,
                      progress=progress, name=label, symmetry=symmetry)
     ds.attrs["cache_key"] = key
+    # the mesh's hydrostatic summary goes into the file: a later run that loads it does not
+    # recompute it (0.7 s through Capytaine's mesh properties on the semi's 2.5 m panels)
+    for k, v in mesh_summary(mesh).items():
+        ds.attrs[f"mesh_summary_{k}"] = v
     if cache:
         ds.attrs["cache_file"] = str(file)
         save_database(ds, file)
