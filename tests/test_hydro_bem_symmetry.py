@@ -3,9 +3,9 @@
 The symmetric solve (half or quarter of the influence matrices, block-circulant LU) must
 give the coefficients of a plain solve of the same panels to round-off (checked at 1e-6
 of each quantity's largest value; 1e-5 for the finite-depth infinite-frequency added mass,
-whose Green function Capytaine fits afresh at each call); the symmetric mesh must be the same surface (volume,
-wetted and waterplane areas: closed forms for the box); the cache key must tell the
-symmetric mesh from the plain one. The speed-up is measured in
+whose Green function Capytaine fits afresh at each call); the symmetric mesh must be the
+same surface (volume, wetted and waterplane areas: closed forms for the box); the cache key
+must tell the symmetric mesh from the plain one. The speed-up is measured in
 ``benchmarks/bench_bem_symmetry.py`` (tests never time).
 """
 from __future__ import annotations

@@ -165,7 +165,6 @@ class DaskExecutor:
             except Exception:  # the client may be closing
                 pass
 
-
     def _spread(self, shared: list) -> None:
         """Wait for ``shared`` and copy it to every worker (a failed copy only costs balance)."""
         from distributed import wait

@@ -33,6 +33,7 @@ def header_unit(header: str) -> str:
         return ""
     return h[h.rindex("(") + 1:-1].strip()
 
+
 #: (factor to multiply SI values by, prefix), largest first
 _PREFIXES = ((1e-6, "M"), (1e-3, "k"), (1.0, ""))
 

@@ -15,8 +15,9 @@ __all__ = ["Table", "cell_units", "format_cell"]
 def cell_units(columns: list[str], row: list[Any]) -> list[str]:
     """The unit of each cell of a row: its column header's, else the row's ``unit`` cell's."""
     row_unit = ""
-    if "unit" in columns and isinstance(row[columns.index("unit")], str):
-        row_unit = row[columns.index("unit")].strip()
+    k = columns.index("unit") if "unit" in columns else -1
+    if 0 <= k < len(row) and isinstance(row[k], str):
+        row_unit = row[k].strip()
     return [header_unit(c) or row_unit for c in columns]
 
 
