@@ -425,3 +425,28 @@ def test_the_parsers_own_depth_limit_reads_as_moorsims():
                                     yaml.Mark("<yaml>", 1002, 0, 1002, None, None))
     err = _syntax_error(exc, "x.yaml")
     assert f"nested more than {MAX_DEPTH} deep" in str(err) and str(err).startswith("x.yaml:1:1003")
+
+
+@pytest.mark.parametrize("value, shown", [(1.0e308, "1e+308"), (-1e31, "-1e+31"), (10 ** 400, "<integer of about 400 digits>")])
+def test_a_number_beyond_physical_magnitude_is_named(value, shown):
+    """Found by the long fuzz run: ``diameter: 1.0e+308`` is finite, passed the schema and overflowed
+    the first ``diameter ** 2`` (OverflowError, a traceback). Any number is held to 1e30 before validation."""
+    data = load_case_data(OC4)
+    name = next(iter(data["line_types"]))
+    data["line_types"][name]["diameter"] = value
+    data["lines"][1]["segments"][0]["length"] = value
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data, source="c.yaml")
+    assert info.value.__cause__ is None
+    expected = ": beyond any physical magnitude (expected |value| <= 1e+30 in SI units)"
+    seg = data["lines"][1]
+    assert str(info.value).splitlines() == [
+        f"c.yaml: line_types.{name}.diameter = {shown}{expected}",
+        f"c.yaml: lines[1] {short_repr(seg['name'], 40)}.segments[0].length = {shown}{expected}"]
+
+
+def test_largest_physical_numbers_still_load():
+    data = load_case_data(OC4)
+    name = next(iter(data["line_types"]))
+    data["line_types"][name]["ea"] = 1e30  # at the bound: accepted (absurd, but no overflow)
+    case_from_dict(data, source="c.yaml")

@@ -10,11 +10,12 @@ line number), in bounded time (a hang guard turns a hang into a failure) and wit
 exception. A handful go through ``moorsim statics`` too: exit status 0 or 1, no traceback.
 
 The default suite runs 150 + 150 examples through ``load_case`` and 10 through the command
-(about 25 s on a busy shared machine); the ``slow`` test runs 2000 more, not derandomised.
+(about 25 s on a busy shared machine); the ``slow`` test runs 2000 more (derandomised unless ``MOORSIM_FUZZ_RANDOM=1``).
 """
 from __future__ import annotations
 
 import logging
+import os
 
 import pytest
 from fuzz_cases import (
@@ -32,6 +33,10 @@ from moorsim.case import Case, load_case
 from moorsim.cli import app
 from moorsim.errors import CaseError
 
+#: MOORSIM_FUZZ_RANDOM=1: the long run draws new examples each time (exploration; a find is then
+#: added as a test of its own, as test_case_hostile.py's magnitude test). Otherwise it is
+#: derandomised like the rest, so that a CI run fails only on a change of moorsim's, not on the draw.
+RANDOM = os.environ.get("MOORSIM_FUZZ_RANDOM") == "1"
 # generous: an honest load of these files takes well under a second
 HANG_SECONDS = 120
 FUZZ = settings(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
@@ -73,7 +78,7 @@ def test_fuzz_corrupted_case_text(case, tmp_path_factory):
 
 
 @pytest.mark.slow
-@settings(FUZZ, max_examples=2000, derandomize=False)
+@settings(FUZZ, max_examples=2000, derandomize=not RANDOM)
 @given(case=st.one_of(corrupted_data(), corrupted_text()))
 def test_fuzz_case_files_long(case, tmp_path_factory):
     kind, text = case

@@ -22,6 +22,7 @@ from typing import Any, TypeVar
 from pydantic import BaseModel, ValidationError
 
 from moorsim.case.bounded_text import short_repr, short_text
+from moorsim.case.number_bounds import magnitude_problems
 from moorsim.case.paths import format_path
 from moorsim.errors import CaseError
 
@@ -53,8 +54,14 @@ def validate_model(model: type[M], data: Mapping[str, Any], source: str) -> M:
     ------
     CaseError
         One line per problem: ``<source>: <path> = <value>: <expected>``, at most
-        :data:`MAX_PROBLEMS` of them.
+        :data:`MAX_PROBLEMS` of them; first, any number beyond
+        :data:`moorsim.case.number_bounds.MAX_MAGNITUDE`.
     """
+    # numbers no schema rule bounds (1e308 is finite) but that overflow the first square
+    big, n_big = magnitude_problems(data, MAX_PROBLEMS)
+    if big:
+        more = [f"... and {n_big - len(big)} more such numbers"] if n_big > len(big) else []
+        raise CaseError("\n".join(f"{source}: {m}" for m in big + more))
     try:
         return model.model_validate(dict(data))
     except ValidationError as exc:
