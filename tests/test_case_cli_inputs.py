@@ -206,6 +206,11 @@ def test_failures_lists_every_part():
     ]
     assert failures({"frequency": {"status": "failed", "error": "no hull"}}) == ["frequency domain: no hull"]
     assert failures({"fatigue": {"status": "failed", "error": "no scatter"}}) == ["fatigue: no scatter"]
+    assert failures({"paper_tables": {"status": "ok", "tables": [{"name": "t1", "status": "ok"},
+                                                                 {"name": "t2", "status": "failed", "error": "no runs"}]},
+                     "verdict": {"status": "failed", "error": "no checks\nmore"}}) == [
+        "paper table 't2': no runs", "verdict: no checks"]
+    assert failures({"paper_tables": {"status": "failed"}}) == ["paper tables: failed"]
 
 
 def test_an_internal_error_is_one_line_with_status_2(monkeypatch):

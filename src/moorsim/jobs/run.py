@@ -245,47 +245,39 @@ def failures(summary: dict) -> list[str]:
                     out.append(f"{what} sea state {sea.get('name')!r} decay test {test.get('dof')}: "
                                f"{first_line(test)}")
 
+    def part(entry: object, what: str) -> bool:
+        """Record ``entry`` as ``what`` if it failed; whether it is a part to look inside."""
+        if failed(entry):
+            out.append(f"{what}: {first_line(entry)}")  # type: ignore[arg-type]
+            return False
+        return isinstance(entry, dict)
+
     for v in summary.get("variants", []):
-        if failed(v):
-            out.append(f"variant {v.get('name')!r}: {first_line(v)}")
+        part(v, f"variant {v.get('name')!r}")
     freq = summary.get("frequency")
-    if failed(freq):
-        out.append(f"frequency domain: {first_line(freq)}")
-    elif isinstance(freq, dict):
+    if part(freq, "frequency domain"):
         seas(freq.get("base"), "frequency domain")
         for v in freq.get("variants", []):
-            if failed(v):
-                out.append(f"frequency domain variant {v.get('label')!r}: {first_line(v)}")
-            else:
+            if part(v, f"frequency domain variant {v.get('label')!r}"):
                 seas(v, f"frequency domain variant {v.get('label')!r}")
     td = summary.get("time_domain")
-    if failed(td):
-        out.append(f"time domain: {first_line(td)}")
-    elif isinstance(td, dict):
+    if part(td, "time domain"):
         seas(td, "time domain")
         for v in td.get("variants", []):
-            if failed(v) and "sea_states" not in v:
-                out.append(f"time domain variant {v.get('name')!r}: {first_line(v)}")
-            else:
+            # a variant whose sea states ran is judged by them
+            if (isinstance(v, dict) and "sea_states" in v) or part(v, f"time domain variant {v.get('name')!r}"):
                 seas(v, f"time domain variant {v.get('name')!r}")
         if td.get("summary_error"):
             out.append(f"time domain summary tables: {str(td['summary_error']).splitlines()[0]}")
-    if failed(summary.get("mesh_convergence")):
-        out.append(f"BEM mesh convergence: {first_line(summary['mesh_convergence'])}")
+    part(summary.get("mesh_convergence"), "BEM mesh convergence")
     fat = summary.get("fatigue")
-    if failed(fat):
-        out.append(f"fatigue: {first_line(fat)}")
-    elif isinstance(fat, dict):
+    if part(fat, "fatigue"):
         seas(fat.get("time_domain"), "fatigue")
     paper = summary.get("paper_tables")
-    if failed(paper):
-        out.append(f"paper tables: {first_line(paper)}")
-    elif isinstance(paper, dict):
+    if part(paper, "paper tables"):
         for t in paper.get("tables", []):
-            if failed(t):
-                out.append(f"paper table {t.get('name')!r}: {first_line(t)}")
-    if failed(summary.get("verdict")):
-        out.append(f"verdict: {first_line(summary['verdict'])}")
+            part(t, f"paper table {t.get('name')!r}")
+    part(summary.get("verdict"), "verdict")
     return out
 
 
