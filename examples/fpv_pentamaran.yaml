@@ -146,7 +146,7 @@ analyses:
   # Coupled time domain (MISSION.md case C): 10 800 s in each of the three seas above (headings 0, 45,
   # 90 deg; the frequency analysis's sea states) for the original length and the three alternatives:
   # 12 runs with dynamic wires (lumped-mass, 40 elements, implicit generalized-alpha at dt 0.05 s: the
-  # maximum tension within 1 % of a dt/2 run, tests/test_fpv_wire_convergence.py).
+  # maximum tension within 1 % of a dt/2 run in forced fairlead motion, tests/test_fpv_wire_convergence.py).
   # time_domain/tension_boxes_cases.png: box plots of each line's tension per length and heading
   # (whiskers 1.5 IQR, outliers drawn) against the 30.69 kN allowable; paper/max_tension.md: the
   # largest outlier of each box (the study's maximum tension) and its ratio to 30.69 kN. The start-up
@@ -161,6 +161,15 @@ analyses:
     discard: 1800.0
     seeds: [1]
     lines: dynamic
+    # Coupling: the float is light (1.1 t) and the wire stiff (EA/l of an element 1.8-3.5 MN/m), so
+    # the staggered line-body step leaves the fairleads 1.8-3.3 mm from the body's with one pass:
+    # flagged coupling_error, L1-L4 not symmetric in head seas. Iterated down to 1e-5 m (below the
+    # 0.054 mm the taut E1 wire tolerates), E1 in head seas over 600 s is not flagged (0.03 mm), its
+    # maxima are symmetric (L1 = L4 3.78 kN, L2 = L3 5.41 kN) and it runs 2x faster. The slack
+    # B1-D1 moorings stay flagged either way (B1: 16 mm with one pass, 3.9 mm iterated): see the
+    # README. python benchmarks/fpv_coupling.py re-measures it.
+    coupling_iterations: 20
+    coupling_tol: 1.0e-5
     output_dt: 0.2
     allowable_tension: 30690.0
     variants: [length_254.53, length_204.53, length_154.53]

@@ -37,7 +37,12 @@ def test_flag_is_the_fairlead_element_force_over_the_mean_tension():
     [flag] = coupling_flags(_fake(ea, l0), 1.1 * d_limit, {"A": mean}, 1)
     assert flag.startswith("coupling_error") and "on A" in flag and "coupling_iterations" in flag
     assert f"{1.1 * d_limit * ea / l0 / 1e3:.4g} kN" in flag
-    assert "coupling_iterations" not in coupling_flags(_fake(ea, l0), 1.1 * d_limit, {"A": mean}, 3)[0]
+    assert f"coupling_tol <= {d_limit:.2g} m" in flag
+    # iterating already: the tolerance if it is above the limit, else another dt
+    [flag] = coupling_flags(_fake(ea, l0), 1.1 * d_limit, {"A": mean}, 3, tol=1e-2)
+    assert "coupling_iterations" not in flag and f"coupling_tol <= {d_limit:.2g} m (now 0.01 m)" in flag
+    [flag] = coupling_flags(_fake(ea, l0), 1.1 * d_limit, {"A": mean}, 3, tol=1e-5)
+    assert "coupling_tol <=" not in flag and "another dt" in flag
     # not judged: quasi-static lines, tension-table lines, broken lines
     assert coupling_flags(SimpleNamespace(kind="quasi-static"), 1.0, {"A": mean}, 1) == []
     assert coupling_flags(_fake(ea, l0, table=True), 1.0, {"A": mean}, 1) == []

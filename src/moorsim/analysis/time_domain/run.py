@@ -247,7 +247,7 @@ COUPLING_FORCE_FRACTION = 0.1
 
 
 def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float],
-                   iterations: int, broken: dict | None = None) -> list[str]:
+                   iterations: int, broken: dict | None = None, tol: float | None = None) -> list[str]:
     """``coupling_error`` flag of a run with lumped-mass lines whose fairleads lagged the body.
 
     The lines are stepped with the predicted fairlead motion; the body step then corrects the
@@ -259,7 +259,10 @@ def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float]
     oscillation growing into slack-snap; measured on a box barge on four 76 mm chains at dt
     0.2 s, Hs 2 m: mismatch 0.032 m, tension 300 -> 1100 kN; 2.6e-4 m and bounded in Hs 1 m).
     Empty for quasi-static lines; tension-table lines (no single EA) and lines that broke
-    (``broken``: name -> time) are not judged.
+    (``broken``: name -> time) are not judged. The remedy it names: coupling iterations down
+    to the mismatch the line tolerates (``tol``: the run's ``coupling_tol``, m), or another dt.
+    A smaller dt is not always better: the FPV float of case C (1.1 t on 9.5 mm wires) had
+    1.8 mm at dt 0.05 s and 37 mm at dt 0.025 s (``benchmarks/fpv_coupling.py``).
     """
     if getattr(mooring, "kind", "") != "dynamic" or not mismatch > 0.0:
         return []
@@ -277,7 +280,13 @@ def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float]
     if worst is None:
         return []
     name, ratio, force = worst
-    remedy = "a smaller dt" + (" or coupling_iterations > 1" if iterations <= 1 else "")
+    limit = mismatch / ratio * COUPLING_FORCE_FRACTION  # the mismatch that line tolerates (m)
+    if iterations <= 1:
+        remedy = f"coupling_iterations > 1 with coupling_tol <= {limit:.2g} m, or another dt"
+    elif tol is not None and tol > limit:
+        remedy = f"coupling_tol <= {limit:.2g} m (now {tol:g} m), or another dt"
+    else:
+        remedy = "another dt (the coupling iterations did not reach coupling_tol)"
     return [f"coupling_error: fairleads {mismatch:.3g} m from the body's; on {name} that is {force / 1e3:.4g} kN "
             f"(EA/l of its fairlead element x mismatch), {100 * ratio:.0f} % of its mean tension "
             f"(> {100 * COUPLING_FORCE_FRACTION:.0f} %): the staggered line-body step is not resolved; use {remedy}"]
@@ -407,7 +416,7 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
     keep = ds["time"].values >= t_stats
     means = {n: float(np.mean(ds["tension"].values[keep, k])) for k, n in enumerate(names)} if np.any(keep) else {}
     flags += coupling_flags(sim.mooring, summ.fairlead_mismatch, means, config.coupling_iterations,
-                            summ.broken)
+                            summ.broken, config.coupling_tol)
     for f in flags:
         LOG.warning("time domain %s: %s; its statistics are not a valid design result", label, f)
     entry = {"condition": cond.label, "lines_model": config.lines, "seed": int(seed), "flags": flags,

@@ -1,0 +1,91 @@
+"""The FPV study's coupled run: is the staggered line-body step resolved at the study's dt?
+
+Case C (``examples/fpv_pentamaran.yaml``) in the study's head sea (``heading_0``: JONSWAP Hs
+0.77 m, Tp 3.66 s, wind and current) with its dynamic wires, ``duration`` seconds (half of it
+discarded, 30 s ramp), compiled loop. Each setting ``VARIANT:DT:ITERATIONS:TOL`` (``base`` =
+B1, the 304.53 m slack lines; ``length_154.53`` = E1, taut at its calibrated anchor, 1.97 kN) is
+run in turn. Printed: wall time, the run's largest fairlead mismatch (how far the lines'
+fairlead nodes end from the body's), its ``coupling_error`` flag, and the largest fairlead
+tension per line. In head seas the layout is symmetric about y = 0, so L1 = L4 and L2 = L3 is
+an independent check of a resolved run.
+
+The forced-motion convergence of this wire (``tests/test_fpv_wire_convergence.py``: maximum
+tension within 1 % of the step-halved run at dt 0.05 s) does not carry over to the coupled
+run: the float is light (1094 kg) and the 9.5 mm wire stiff (EA/l of a 3.9 m element 3.5 MN/m),
+so the body's predictor error becomes a tension jump on the wire.
+
+Run:  python benchmarks/fpv_coupling.py [duration_s=600] [VARIANT:DT:ITERATIONS:TOL ...]
+
+Measured 2026-12-24 (2 cores, another run beside it), 600 s:
+
+- E1, one pass: mismatch 3.35 mm, flagged (11.7 kN on L1), 31.9 s; maximum tension L1-L4
+  3.95, 5.45, 5.63, 3.94 kN (not symmetric);
+- E1, 20 passes to 1e-5 m: mismatch 0.030 mm, not flagged, 14.2 s; 3.78, 5.41, 5.41, 3.78 kN
+  (symmetric);
+- B1, one pass: 16.3 mm, flagged (28.9 kN), 76.5 s; 4.47, 1.33, 3.55, 1.37 kN;
+- B1, 20 passes to 1e-5 m: 3.92 mm, flagged (6.9 kN), 199 s; 0.97, 0.69, 0.90, 1.04 kN.
+
+And over 120 s of E1: dt 0.025 s with one pass is worse than dt 0.05 s, mismatch 37 mm (129.5 kN
+on L4 by the flag's measure) and a maximum of 28.9 kN on L1 against 3.7 kN (a smaller dt does not
+help here); 3 to 20 passes at coupling_tol 1e-4 all stop at 0.29 mm
+(flagged), 1e-5 reaches 0.013 mm.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from moorsim.case import load_case
+from moorsim.case.validation import case_from_dict
+from moorsim.jobs.time_domain import run_time_domain_case
+
+ROOT = Path(__file__).resolve().parents[1]
+CASE = ROOT / "examples" / "fpv_pentamaran.yaml"
+
+
+def one_run(variant: str, duration: float, dt: float, iterations: int, tol: float) -> dict:
+    """The head-sea run of ``variant`` with ``dt`` (s), ``coupling_iterations`` and ``coupling_tol``
+    (m); its JSON entry, wall time and fairlead tensions."""
+    case = load_case(CASE)
+    data = (case if variant == "base" else case.with_variant(variant)).to_dict()
+    td = data["analyses"]["time_domain"]
+    td.update(duration=duration, seeds=[1], variants=[], discard=duration / 2, ramp=min(30.0, duration / 4),
+              dt=dt, coupling_iterations=iterations, coupling_tol=tol)
+    td["sea_states"] = data["analyses"]["frequency"]["sea_states"][:1]
+    data["analyses"] = {"time_domain": td, "variants": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        tic = time.perf_counter()
+        run_time_domain_case(case_from_dict(data), Path(tmp), base_dir=CASE.parent)
+        wall = time.perf_counter() - tic
+        js = next(Path(tmp).rglob("*_seed*.json"))
+        entry = json.loads(js.read_text())
+        tension = xr.load_dataset(js.with_suffix(".nc"), engine="h5netcdf")["tension"].values
+    return {"entry": entry, "wall": wall, "tension": tension}
+
+
+def main() -> None:
+    duration = float(sys.argv[1]) if len(sys.argv) > 1 else 600.0
+    settings = sys.argv[2:] or ["length_154.53:0.05:1:1e-4", "length_154.53:0.05:20:1e-5",
+                                "base:0.05:1:1e-4", "base:0.05:20:1e-5"]
+    logging.getLogger("moorsim").setLevel(logging.ERROR)
+    for s in settings:
+        variant, dt, iterations, tol = s.split(":")
+        r = one_run(variant, duration, float(dt), int(iterations), float(tol))
+        e, t = r["entry"], r["tension"]
+        print(f"{variant}, dt {dt} s, coupling_iterations {iterations}, coupling_tol {tol} m: {r['wall']:.1f} s wall, "
+              f"{1e6 * e['wall_time_s'] / e['steps']:.0f} us a step; fairlead mismatch "
+              f"{1e3 * e['fairlead_mismatch_m']:.3f} mm")
+        print("  max fairlead tension per line (kN), whole run:", np.round(np.nanmax(t, axis=0) / 1e3, 2).tolist())
+        print("  the same over the second half:", np.round(np.nanmax(t[t.shape[0] // 2:], axis=0) / 1e3, 2).tolist())
+        print("  flags:", e.get("flags") or "none")
+
+
+if __name__ == "__main__":
+    main()
