@@ -276,11 +276,11 @@ def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float]
             continue
         ratio = ea / l0 * mismatch / mean
         if ratio > COUPLING_FORCE_FRACTION and (worst is None or ratio > worst[1]):
-            worst = (name, ratio, ea / l0 * mismatch)
+            # with the mismatch that line tolerates (m)
+            worst = (name, ratio, ea / l0 * mismatch, COUPLING_FORCE_FRACTION * mean * l0 / ea)
     if worst is None:
         return []
-    name, ratio, force = worst
-    limit = mismatch / ratio * COUPLING_FORCE_FRACTION  # the mismatch that line tolerates (m)
+    name, ratio, force, limit = worst
     if iterations <= 1:
         remedy = f"coupling_iterations > 1 with coupling_tol <= {limit:.2g} m, or another dt"
     elif tol is not None and tol > limit:
@@ -413,8 +413,7 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
     st = statistics(ds, t_stats)
     table = fairlead_table(st, config.report_lines)
     flags = heading_flags(ds["time"].values, ds["motion"].values[:, 5], t_stats, config.heading_band_deg)
-    keep = ds["time"].values >= t_stats
-    means = {n: float(np.mean(ds["tension"].values[keep, k])) for k, n in enumerate(names)} if np.any(keep) else {}
+    means = {str(n): float(v) for n, v in zip(st.line.values, st["tension_mean"].values)}  # over t >= t_stats
     flags += coupling_flags(sim.mooring, summ.fairlead_mismatch, means, config.coupling_iterations,
                             summ.broken, config.coupling_tol)
     for f in flags:
