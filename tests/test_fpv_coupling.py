@@ -3,7 +3,8 @@
 The float is light (1094 kg) and the 9.5 mm wire stiff (EA/l of a 3.9 m element 3.5 MN/m). With one
 staggered pass at dt 0.05 s the lines' fairlead nodes end 1.8 mm from the body's, a jump of
 6 kN on a wire that carries 1.9 kN: flagged ``coupling_error``. The example iterates the coupling
-down to 1e-5 m (``coupling_iterations: 20, coupling_tol: 1e-5``).
+down to 1e-5 m (``coupling_iterations: 20, coupling_tol: 1e-5``), the passes relaxed with Aitken's
+factor; the plain fixed-point passes stalled at 0.2 mm on one machine (0.03 mm on another).
 
 Reference, independent of moorsim's numbers: in head seas (waves, wind and current along +x)
 the layout is symmetric about y = 0, so line L1 must carry what L4 carries and L2 what L3 does.
@@ -39,6 +40,10 @@ def _head_sea_run(tmp_path: Path, **coupling) -> tuple[dict, np.ndarray]:
     return json.loads(js.read_text()), tension[tension.shape[0] // 2:]
 
 
+# mirror-line bound on the mean tensions of a resolved run (measured 1.3e-4)
+MEAN_ASYMMETRY = 1e-3
+
+
 def _asymmetry(t: np.ndarray, stat) -> float:
     s = stat(t, axis=0)
     return float(max(abs(s[0] / s[3] - 1.0), abs(s[1] / s[2] - 1.0)))
@@ -50,15 +55,16 @@ def test_example_coupling_is_resolved_and_symmetric(tmp_path):
     entry, t = _head_sea_run(tmp_path, coupling_iterations=td.coupling_iterations, coupling_tol=td.coupling_tol)
     assert entry["flags"] == [], entry["flags"]
     assert entry["fairlead_mismatch_m"] < 1e-4
-    assert _asymmetry(t, np.mean) < 1e-3      # measured 5e-5
-    assert _asymmetry(t, np.std) < 5e-3       # 6e-4
-    assert _asymmetry(t, np.max) < 1e-2       # 1.2e-3
+    assert _asymmetry(t, np.mean) < MEAN_ASYMMETRY
+    assert _asymmetry(t, np.std) < 5e-3       # 7.6e-4
+    assert _asymmetry(t, np.max) < 1e-2       # 1.0e-3
 
 
 @pytest.mark.slow
 def test_one_staggered_pass_is_flagged_and_not_symmetric(tmp_path):
     """The check above can fail: the same run with one pass (the default) is flagged, and its
-    mean tensions differ by 3-5 % between mirror-image lines."""
+    mirror-image lines' mean tensions fail the resolved run's bound (measured 1 to 5 % apart,
+    on two machines)."""
     entry, t = _head_sea_run(tmp_path, coupling_iterations=1, coupling_tol=1e-4)
     assert any(f.startswith("coupling_error") for f in entry["flags"])
-    assert _asymmetry(t, np.mean) > 1e-2
+    assert _asymmetry(t, np.mean) > MEAN_ASYMMETRY

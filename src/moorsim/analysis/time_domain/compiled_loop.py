@@ -25,7 +25,8 @@ from numba import njit
 from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_LINE_UNSTABLE, S_NONFINITE, S_OK, commit_body,
                            finite_state, newton, predict)
 from .load_kernels import rotation
-from .mooring_kernels import collect, mismatch, qs_break, record_breaks, restore_lines, save_lines, step_lines
+from .mooring_kernels import (collect, mismatch, qs_break, record_breaks, relaxed_pose, restore_lines, save_lines,
+                              step_lines)
 
 C_STEP, C_NEWTON, C_SAMPLE, C_FAILED, C_RESTEPS, C_UNCONV = range(6)
 
@@ -121,13 +122,16 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
 
     ``dyn = (fairleads (nl, 3), on_body (nl,), system rows (nl,), sub-steps, scheme code,
     rho_inf, K (6, 6), x_driven (6,), F_line (6,), four (nl, 3) work arrays, snapshots)``;
-    ``iters``, ``tol``: coupling iterations and fairlead tolerance (m).
+    ``iters``, ``tol``: coupling iterations and fairlead tolerance (m); each further pass drives the
+    lines to the relaxed pose of :func:`.mooring_kernels.relaxed_pose`.
     """
     rb, on_body, index, nsub, code, rho_inf, K, x_driven, F_line, P0, PD0, P1, FA, snaps = dyn
     lf, lp, la, lt = lines_out
     chunk = out[0].size
     dt = body.par[B_DT]
     status = np.zeros(len(models), dtype=np.int64)
+    target = np.empty(6)  # the pose the lines are driven to in a coupling pass
+    r_prev = np.zeros((rb.shape[0], 3))  # the previous pass's fairlead residual
     while counters[C_STEP] < n1:
         n = counters[C_STEP]
         t = n * dt
@@ -140,21 +144,24 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
             return S_LINE_UNSTABLE
         collect(states, index, rb, on_body, wk.x_p, False, lf, lp, la, lt, P0, F_line)
         wk.a1[:] = wk.a_p
+        omega = 1.0
         for outer in range(iters):
             newton(body, rad, env, n, x, v, a, wk, 0, F_line, K, x_driven, qs_args, counters)
             if outer == iters - 1:
                 break
             mis = mismatch(rb, on_body, x_driven, wk.x1, P0, P1)
-            if mis > tol and snapshot:
+            if mis <= tol:
+                break
+            if snapshot:
+                target[:] = x_driven
+                omega = relaxed_pose(rb, on_body, target, wk.x1, outer, omega, r_prev, P0, P1)
                 restore_lines(states, snaps)
-                bad = _lines_over_step(models, states, dyn, x, v, wk.x1, t, dt, status)
+                bad = _lines_over_step(models, states, dyn, x, v, target, t, dt, status)
                 if bad >= 0:
                     counters[C_FAILED] = bad
                     return S_LINE_UNSTABLE
-                collect(states, index, rb, on_body, wk.x1, False, lf, lp, la, lt, P0, F_line)
+                collect(states, index, rb, on_body, target, False, lf, lp, la, lt, P0, F_line)
                 counters[C_RESTEPS] += 1
-            if mis <= tol:
-                break
         bad = finite_state(wk)
         if bad >= 0:
             counters[C_FAILED] = bad % 6

@@ -18,8 +18,9 @@ Per step ``t -> t + dt`` (Newmark average acceleration for the body):
    predicted motion, corrected to first order for the final one.
 3. With ``coupling_iterations > 1``, if a fairlead ended more than
    ``coupling_tol`` from where its line was driven, the lines are stepped
-   again from the start of the step with the corrected motion and the body
-   corrected again (a fixed-point iteration whose converged state has line
+   again from the start of the step towards the corrected motion and the body
+   corrected again (a fixed-point iteration with Aitken's dynamic relaxation,
+   :func:`.mooring_kernels.relaxed_pose`, whose converged state has line
    force and body motion consistent within the step).  The largest mismatch
    of a run is reported (``fairlead_mismatch``).
 

@@ -17,7 +17,8 @@ outputs.  The coupling (see :mod:`.coupling`) calls, per body step:
    motion; quasi-static lines solve their catenaries at ``x``.
 3. :meth:`resync` (when ``coupling_iterations > 1``): if the fairleads moved
    more than ``tol`` from where the lines were driven, the lines are put back
-   to the start of the step and stepped again with the corrected motion.
+   to the start of the step and stepped again, driven towards the corrected
+   motion with Aitken's relaxation (:func:`.mooring_kernels.relaxed_pose`).
 4. :meth:`commit`: accept the step (line breaks of quasi-static lines are
    detected here).
 """
@@ -39,6 +40,7 @@ from moorsim.system.line_forces_kernel import PackedLines
 from moorsim.system.mooring_system import MooringSystem
 
 from .floater import angular_velocity
+from .mooring_kernels import relaxed_pose
 
 LOG = logging.getLogger(__name__)
 
@@ -239,6 +241,9 @@ class DynamicMooring:
         self._F_line = np.zeros(6)
         self.mismatch = 0.0
         self.resteps = 0
+        self._on_body = np.ascontiguousarray(self.body_mask[:, 0])
+        self._r_prev = np.zeros((self.rb_all.shape[0], 3))
+        self._pass, self._omega = 0, 1.0
         # the initial line forces (lines in their lumped-mass equilibrium)
         self._F_line = self._collect(np.asarray(x_ref, float), initial=True)
 
@@ -326,6 +331,7 @@ class DynamicMooring:
     def predict(self, t: float, dt: float, x0, v0, x1p, v1p) -> None:
         if self.snapshot:
             self._save()
+        self._pass, self._omega = 0, 1.0  # the coupling passes of this step (relaxed_pose)
         self._t, self._dt, self._x0, self._v0 = t, dt, np.asarray(x0).copy(), np.asarray(v0).copy()
         self._step_lines(t, dt, x0, v0, x1p)
         self._F_line = self._collect(x1p)
@@ -337,9 +343,14 @@ class DynamicMooring:
         """Re-step the lines if the fairleads moved more than ``tol`` (m); returns the mismatch (m)."""
         mis = self.fairlead_mismatch(x1)
         if mis > self.tol and self.snapshot:
+            target = self._x_driven.copy()
+            self._omega = relaxed_pose(self.rb_all, self._on_body, target, np.asarray(x1, float), self._pass,
+                                       self._omega, self._r_prev, np.empty_like(self._r_prev),
+                                       np.empty_like(self._r_prev))
+            self._pass += 1
             self._restore()
-            self._step_lines(t, dt, x0, v0, x1)
-            self._F_line = self._collect(x1)
+            self._step_lines(t, dt, x0, v0, target)
+            self._F_line = self._collect(target)
             self.resteps += 1
         return mis
 

@@ -194,6 +194,53 @@ def mismatch(rb, on_body, xa, xb, Pa, Pb) -> float:
     return math.sqrt(m)
 
 
+# Bounds of the Aitken relaxation factor: below 1 it damps an oscillating iteration, above 1 it
+# speeds up a slowly converging one; the bounds keep one poor secant estimate (a line going slack
+# or taut within the step) from throwing the next pose far off.
+OMEGA_MIN = 0.05
+OMEGA_MAX = 4.0
+
+
+@njit(cache=True)
+def relaxed_pose(rb, on_body, d, x1, k, omega, r_prev, Pa, Pb) -> float:
+    """The pose ``d`` (6,) the lines are driven to next, moved in place towards the body's ``x1``.
+
+    The coupling iterates the fixed point ``d -> x1`` (lines driven to ``d``, body corrected to
+    ``x1``). Its residual is the fairlead mismatch ``r_k = P(x1) - P(d)`` (nl*3, m); the next
+    pose is ``d + omega_k (x1 - d)`` with Aitken's dynamic relaxation factor (Kuettler & Wall 2008,
+    "Fixed-point fluid-structure interaction solvers with dynamic relaxation", Comput. Mech. 43,
+    eq. 44): ``omega_0 = 1`` (plain fixed point: the first pass is unchanged) and
+    ``omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2``, bounded to
+    [:data:`OMEGA_MIN`, :data:`OMEGA_MAX`]. For a linear map of factor ``lam`` this is the exact
+    ``1 / (1 - lam)``: one pass both damps an oscillating (``lam < 0``) and speeds a creeping
+    (``lam -> 1``) iteration. ``k``: the pass (0 first), ``omega``: the previous pass's factor;
+    ``r_prev`` (nl, 3) holds the residual between passes; ``Pa``, ``Pb`` (nl, 3) are work arrays.
+    Returns ``omega_k``.
+    """
+    fairleads(rb, on_body, d, d, False, Pa, Pa[:0])
+    fairleads(rb, on_body, x1, x1, False, Pb, Pb[:0])
+    w = 1.0
+    if k > 0:
+        num = 0.0
+        den = 0.0
+        for j in range(rb.shape[0]):
+            for i in range(3):
+                r = Pb[j, i] - Pa[j, i]
+                dr = r - r_prev[j, i]
+                num += r_prev[j, i] * dr
+                den += dr * dr
+        if den > 0.0:
+            w = min(max(-omega * num / den, OMEGA_MIN), OMEGA_MAX)
+        else:
+            w = omega
+    for j in range(rb.shape[0]):
+        for i in range(3):
+            r_prev[j, i] = Pb[j, i] - Pa[j, i]
+    for i in range(6):
+        d[i] += w * (x1[i] - d[i])
+    return w
+
+
 @njit(cache=True)
 def save_lines(states, snaps) -> None:
     for k in range(len(states)):
