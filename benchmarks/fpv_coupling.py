@@ -16,16 +16,22 @@ so the body's predictor error becomes a tension jump on the wire.
 
 Run:  python benchmarks/fpv_coupling.py [duration_s=600] [VARIANT:DT:ITERATIONS:TOL ...]
 
-Measured 2026-12-24 (2 cores, another run beside it), 600 s:
+Measured 2026-12-25 (2 cores), 600 s, coupling passes relaxed with Aitken's factor:
 
-- E1, one pass: mismatch 3.35 mm, flagged (11.7 kN on L1), 31.9 s; maximum tension L1-L4
-  3.95, 5.45, 5.63, 3.94 kN (not symmetric);
-- E1, 20 passes to 1e-5 m: mismatch 0.030 mm, not flagged, 14.2 s; 3.78, 5.41, 5.41, 3.78 kN
-  (symmetric);
-- B1, one pass: 16.3 mm, flagged (28.9 kN), 76.5 s; 4.47, 1.33, 3.55, 1.37 kN;
-- B1, 20 passes to 1e-5 m: 3.92 mm, flagged (6.9 kN), 199 s; 0.97, 0.69, 0.90, 1.04 kN.
+- E1, one pass: mismatch 2.39 mm, flagged, 27.7 s; maximum tension L1-L4 3.86, 5.34, 5.53,
+  3.74 kN (not symmetric);
+- E1, 20 passes to 1e-5 m: 0.111 mm at 503.9 s, 5 of 12000 steps above 1e-5 m, flagged, 14.4 s;
+  3.86, 5.41, 5.41, 3.82 kN; second-half mean 1.8729, 2.0577, 2.0576, 1.8729 kN and std
+  0.4188, 0.8634, 0.8628, 0.4187 kN (symmetric);
+- B1, one pass: 8.79 mm, flagged, 70.5 s; 1.48, 1.05, 1.60, 2.36 kN;
+- B1, 20 passes to 1e-5 m: 2.08 mm at 277.3 s, 63 of 12000 steps above 1e-5 m, flagged, 107.5 s;
+  0.95, 0.78, 0.96, 2.54 kN; second-half mean 90, 158, 157, 91 N (symmetric to 0.6 %), std 50,
+  47, 42, 80 N (not).
 
-And over 120 s of E1: dt 0.025 s with one pass is worse than dt 0.05 s, mismatch 37 mm (129.5 kN
+Before the relaxation (plain fixed-point passes, 2026-12-24, another machine): E1 0.030 mm,
+B1 3.92 mm; on this machine the plain passes left E1 at 0.2 mm over 150 s.
+
+And over 120 s of E1 (plain passes, before the relaxation): dt 0.025 s with one pass is worse than dt 0.05 s, mismatch 37 mm (129.5 kN
 on L4 by the flag's measure) and a maximum of 28.9 kN on L1 against 3.7 kN (a smaller dt does not
 help here); 3 to 20 passes at coupling_tol 1e-4 all stop at 0.29 mm
 (flagged), 1e-5 reaches 0.013 mm.
@@ -81,9 +87,13 @@ def main() -> None:
         e, t = r["entry"], r["tension"]
         print(f"{variant}, dt {dt} s, coupling_iterations {iterations}, coupling_tol {tol} m: {r['wall']:.1f} s wall, "
               f"{1e6 * e['wall_time_s'] / e['steps']:.0f} us a step; fairlead mismatch "
-              f"{1e3 * e['fairlead_mismatch_m']:.3f} mm")
+              f"{1e3 * e['fairlead_mismatch_m']:.3f} mm at t = {e['fairlead_mismatch_time_s'] or 0:.2f} s, "
+              f"{e['coupling_unresolved_steps']} of {e['steps']} steps above coupling_tol")
         print("  max fairlead tension per line (kN), whole run:", np.round(np.nanmax(t, axis=0) / 1e3, 2).tolist())
-        print("  the same over the second half:", np.round(np.nanmax(t[t.shape[0] // 2:], axis=0) / 1e3, 2).tolist())
+        half = t[t.shape[0] // 2:]
+        print("  the same over the second half:", np.round(np.nanmax(half, axis=0) / 1e3, 2).tolist())
+        print("  mean and std over the second half (kN):", np.round(np.nanmean(half, axis=0) / 1e3, 4).tolist(),
+              np.round(np.nanstd(half, axis=0) / 1e3, 4).tolist())
         print("  flags:", e.get("flags") or "none")
 
 

@@ -97,10 +97,11 @@ def _compare_job(data: dict, out: Path, monkeypatch, rel: float = REL) -> dict[s
         print(name)
         for var, err in _errors(a, b).items():
             assert err <= rel, (name, var, err)
-        for key in ("steps", "newton_iterations", "unconverged_steps", "line_resteps"):
+        for key in ("steps", "newton_iterations", "unconverged_steps", "line_resteps", "coupling_unresolved_steps"):
             assert ea[key] == eb[key], (name, key, ea[key], eb[key])
         assert ea["broken"] == eb["broken"]  # line -> break time (s), exactly
         assert eb["fairlead_mismatch_m"] == pytest.approx(ea["fairlead_mismatch_m"], rel=1e-6, abs=1e-12)
+        assert eb["fairlead_mismatch_time_s"] == ea["fairlead_mismatch_time_s"]  # the same step
     return cc
 
 

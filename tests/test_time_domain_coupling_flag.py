@@ -63,7 +63,8 @@ def _run(db, dt: float) -> dict:
     [entry] = res["runs"]
     [ds] = res["datasets"].values()
     return {"flags": entry["flags"], "mismatch": entry["fairlead_mismatch_m"],
-            "tension_max": float(ds.tension.max())}
+            "when": entry["fairlead_mismatch_time_s"], "unresolved": entry["coupling_unresolved_steps"],
+            "steps": entry["steps"], "tension_max": float(ds.tension.max())}
 
 
 def test_an_unresolved_staggered_step_is_flagged_and_a_resolved_one_is_not(db):  # noqa: F811
@@ -72,4 +73,7 @@ def test_an_unresolved_staggered_step_is_flagged_and_a_resolved_one_is_not(db): 
     assert not any(f.startswith("coupling_error") for f in fine["flags"])
     assert math.isfinite(fine["tension_max"])
     assert coarse["tension_max"] > 2.0 * fine["tension_max"]          # it did go wrong ...
-    assert any(f.startswith("coupling_error") for f in coarse["flags"])  # ... and it says so
+    [flag] = [f for f in coarse["flags"] if f.startswith("coupling_error")]  # ... and it says so,
+    # with when the worst step was and how many ended above coupling_tol (1e-4 m; one pass here)
+    assert 0.0 < coarse["when"] <= 120.0 and 0 < coarse["unresolved"] <= coarse["steps"] == 600
+    assert f"at t = {coarse['when']:.2f} s ({coarse['unresolved']} of 600 steps ended above coupling_tol)" in flag

@@ -13,7 +13,8 @@ sample into the recorder's chunk buffers, and return to Python when
   (:data:`S_LINE_UNSTABLE`): the caller raises the error.
 
 ``counters`` (int64): ``[next step, Newton iterations, samples in the chunk, failed DOF or line,
-line re-steps, steps whose Newton iteration stopped at its limit]``; ``fmis`` (float): ``[largest fairlead mismatch (m)]``.
+line re-steps, steps whose Newton iteration stopped at its limit, steps whose fairlead mismatch
+ended above coupling_tol]``; ``fmis`` (float): ``[largest fairlead mismatch (m), its time (s)]``.
 """
 from __future__ import annotations
 
@@ -28,7 +29,7 @@ from .load_kernels import rotation
 from .mooring_kernels import (collect, mismatch, qs_break, record_breaks, relaxed_pose, restore_lines, save_lines,
                               step_lines)
 
-C_STEP, C_NEWTON, C_SAMPLE, C_FAILED, C_RESTEPS, C_UNCONV = range(6)
+C_STEP, C_NEWTON, C_SAMPLE, C_FAILED, C_RESTEPS, C_UNCONV, C_UNRESOLVED = range(7)
 
 
 @njit(cache=True)
@@ -167,7 +168,12 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
             counters[C_FAILED] = bad % 6
             return S_NONFINITE
         commit_body(rad, wk, x, v, a, a_prev)
-        fmis[0] = max(fmis[0], mismatch(rb, on_body, x_driven, wk.x1, P0, P1))
+        end = mismatch(rb, on_body, x_driven, wk.x1, P0, P1)
+        if end > fmis[0]:
+            fmis[0] = end
+            fmis[1] = (n + 1) * dt
+        if end > tol:
+            counters[C_UNRESOLVED] += 1
         record_breaks(states, index, broken_t, lt)
         counters[C_STEP] = n + 1
         if (n + 1) % out_every == 0:

@@ -50,7 +50,8 @@ from moorsim.lines.lumped_mass import P_VMAX
 
 from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_LINE_UNSTABLE, S_NONFINITE, S_OK, BodyArrays,
                            EnvArrays, RadiationArrays, new_work)
-from .compiled_loop import C_FAILED, C_NEWTON, C_RESTEPS, C_SAMPLE, C_STEP, C_UNCONV, advance_dynamic, advance_rigid
+from .compiled_loop import (C_FAILED, C_NEWTON, C_RESTEPS, C_SAMPLE, C_STEP, C_UNCONV, C_UNRESOLVED, advance_dynamic,
+                            advance_rigid)
 from .floater import RadiationMemory
 from .hull_crossflow import HullCrossflow
 from .hydrostatics import LinearHydrostatics
@@ -297,13 +298,13 @@ def run_compiled(sim, n_steps: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
             for k, name in enumerate(m.sim_names):
                 if name in m.broken_at:
                     broken_t[m.index[k]] = m.broken_at[name]
-            fmis = np.array([float(m.mismatch)])
+            fmis = np.array([float(m.mismatch), float(m.mismatch_time)])
         else:
             lin = (_f(m.F0), _f(m.K), _f(m.x0))
             brk = (-1, np.inf, np.inf, np.full(nl, np.nan))
     out, rp = _recorder_arrays(recorder, nl)
     every = int(output_every) if recorder is not None else n_steps + 1
-    counters = np.zeros(6, np.int64)
+    counters = np.zeros(7, np.int64)
     if recorder is not None:
         counters[C_SAMPLE] = recorder.k
     timer = ProgressTimer(progress)
@@ -387,8 +388,9 @@ def _sync_dynamic(m: DynamicMooring, broken_t: np.ndarray, counters: np.ndarray,
     """The compiled loop's bookkeeping back into ``m``: re-steps, largest mismatch, line breaks
     (the line states, outputs, driven pose and line force are ``m``'s own arrays)."""
     m.resteps += int(counters[C_RESTEPS])
-    counters[C_RESTEPS] = 0
-    m.mismatch = float(fmis[0])
+    m.unresolved += int(counters[C_UNRESOLVED])
+    counters[C_RESTEPS] = counters[C_UNRESOLVED] = 0
+    m.mismatch, m.mismatch_time = float(fmis[0]), float(fmis[1])
     for k, name in enumerate(m.sim_names):
         j = m.index[k]
         if np.isfinite(broken_t[j]) and name not in m.broken_at:

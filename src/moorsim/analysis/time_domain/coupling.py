@@ -102,6 +102,10 @@ class RunSummary:
     #: steps whose body Newton iteration stopped at its iteration limit without meeting the tolerance
     unconverged_steps: int = 0
     fairlead_mismatch: float = 0.0
+    #: when the largest fairlead mismatch was (s; NaN if none)
+    fairlead_mismatch_time: float = math.nan
+    #: steps that ended with a fairlead mismatch above ``coupling_tol``
+    coupling_unresolved_steps: int = 0
     #: largest |x1 - x_p| (m, rad) between a step's end pose and the pose its quasi-static lines were
     #: solved at (``line_solves = "step"``; 0 when they are solved at every iterate)
     line_solve_offset: float = 0.0
@@ -269,6 +273,8 @@ class CoupledSimulation:
             progress(n_steps * dt)  # the end, whatever the timer said
         self.summary.broken = dict(self.mooring.broken_at)
         self.summary.fairlead_mismatch = float(getattr(self.mooring, "mismatch", 0.0))
+        self.summary.fairlead_mismatch_time = float(getattr(self.mooring, "mismatch_time", math.nan))
+        self.summary.coupling_unresolved_steps = int(getattr(self.mooring, "unresolved", 0))
         self.summary.line_resteps = int(getattr(self.mooring, "resteps", 0))
         if recorder is not None:
             recorder.flush()

@@ -240,6 +240,8 @@ class DynamicMooring:
         self._x_driven = np.asarray(x_ref, float).copy()
         self._F_line = np.zeros(6)
         self.mismatch = 0.0
+        self.mismatch_time = math.nan  # when the largest mismatch was (s)
+        self.unresolved = 0  # steps that ended with the mismatch above tol
         self.resteps = 0
         self._on_body = np.ascontiguousarray(self.body_mask[:, 0])
         self._r_prev = np.zeros((self.rb_all.shape[0], 3))
@@ -361,7 +363,10 @@ class DynamicMooring:
         return float(np.sqrt(np.max(np.sum((a - b) ** 2, axis=1)))) if len(self.states) else 0.0
 
     def commit(self, t1: float, x1: np.ndarray, v1: np.ndarray) -> None:
-        self.mismatch = max(self.mismatch, self.fairlead_mismatch(x1))
+        end = self.fairlead_mismatch(x1)
+        if end > self.mismatch:
+            self.mismatch, self.mismatch_time = end, float(t1)
+        self.unresolved += int(end > self.tol)
         for k, st in enumerate(self.states):
             name = self.sim_names[k]
             if st.info[I_BROKEN] != 0.0 and name not in self.broken_at:

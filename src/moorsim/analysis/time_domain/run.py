@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -247,7 +248,8 @@ COUPLING_FORCE_FRACTION = 0.1
 
 
 def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float],
-                   iterations: int, broken: dict | None = None, tol: float | None = None) -> list[str]:
+                   iterations: int, broken: dict | None = None, tol: float | None = None,
+                   where: str = "") -> list[str]:
     """``coupling_error`` flag of a run with lumped-mass lines whose fairleads lagged the body.
 
     The lines are stepped with the predicted fairlead motion; the body step then corrects the
@@ -261,6 +263,8 @@ def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float]
     Empty for quasi-static lines; tension-table lines (no single EA) and lines that broke
     (``broken``: name -> time) are not judged. The remedy it names: coupling iterations down
     to the mismatch the line tolerates (``tol``: the run's ``coupling_tol``, m), or another dt.
+    ``where``: when the largest mismatch was and how many steps ended above ``tol`` (put in the
+    message after the mismatch).
     A smaller dt is not always better: the FPV float of case C (1.1 t on 9.5 mm wires) had
     1.8 mm at dt 0.05 s and 37 mm at dt 0.025 s (``benchmarks/fpv_coupling.py``).
     """
@@ -287,7 +291,7 @@ def coupling_flags(mooring: Any, mismatch: float, tension_mean: dict[str, float]
         remedy = f"coupling_tol <= {limit:.2g} m (now {tol:g} m), or another dt"
     else:
         remedy = "another dt (the coupling iterations did not reach coupling_tol)"
-    return [f"coupling_error: fairleads {mismatch:.3g} m from the body's; on {name} that is {force / 1e3:.4g} kN "
+    return [f"coupling_error: fairleads {mismatch:.3g} m from the body's{where}; on {name} that is {force / 1e3:.4g} kN "
             f"(EA/l of its fairlead element x mismatch), {100 * ratio:.0f} % of its mean tension "
             f"(> {100 * COUPLING_FORCE_FRACTION:.0f} %): the staggered line-body step is not resolved; use {remedy}"]
 
@@ -322,7 +326,8 @@ def run_time_domain(model: Case | MooringSystem, config: TimeDomainConfig, envir
     dict
         ``runs``: per run ``condition, lines_model, seed, file, statistics,
         fairleads (rows of the fairlead table), wall_time_s, broken (line -> time s),
-        fairlead_mismatch_m, newton_iterations``; with several line models,
+        fairlead_mismatch_m, fairlead_mismatch_time_s (when it was largest), coupling_unresolved_steps
+        (steps that ended above coupling_tol), newton_iterations``; with several line models,
         ``comparison`` (:func:`.comparison.compare_line_models`, also written as
         ``static_vs_dynamic.csv``); run files are ``<condition>_seed<seed>`` or,
         with several line models, ``<condition>_<model>_seed<seed>``;
@@ -414,8 +419,10 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
     table = fairlead_table(st, config.report_lines)
     flags = heading_flags(ds["time"].values, ds["motion"].values[:, 5], t_stats, config.heading_band_deg)
     means = {str(n): float(v) for n, v in zip(st.line.values, st["tension_mean"].values)}  # over t >= t_stats
+    where = (f" at t = {summ.fairlead_mismatch_time:.2f} s ({summ.coupling_unresolved_steps} of {summ.steps} steps "
+             f"ended above coupling_tol)") if math.isfinite(summ.fairlead_mismatch_time) else ""
     flags += coupling_flags(sim.mooring, summ.fairlead_mismatch, means, config.coupling_iterations,
-                            summ.broken, config.coupling_tol)
+                            summ.broken, config.coupling_tol, where)
     for f in flags:
         LOG.warning("time domain %s: %s; its statistics are not a valid design result", label, f)
     entry = {"condition": cond.label, "lines_model": config.lines, "seed": int(seed), "flags": flags,
@@ -424,7 +431,11 @@ def _one_run(model: Case | MooringSystem, config: TimeDomainConfig, floater: Flo
              "file": str(file) if file else None, "statistics": _stats_json(st, names, list(sim.free)),
              "fairleads": table,
              "wall_time_s": time.perf_counter() - t0, "broken": summ.broken,
-             "fairlead_mismatch_m": summ.fairlead_mismatch, "newton_iterations": summ.newton_iterations,
+             "fairlead_mismatch_m": summ.fairlead_mismatch,
+             "fairlead_mismatch_time_s": (summ.fairlead_mismatch_time if math.isfinite(summ.fairlead_mismatch_time)
+                                          else None),
+             "coupling_unresolved_steps": summ.coupling_unresolved_steps,
+             "newton_iterations": summ.newton_iterations,
              "unconverged_steps": summ.unconverged_steps, "time_loop": summ.loop,
              "line_solves": sim.line_solves if getattr(sim.mooring, "kind", "") == "quasi-static" else None,
              "line_solve_offset_m": summ.line_solve_offset,
