@@ -16,20 +16,23 @@ so the body's predictor error becomes a tension jump on the wire.
 
 Run:  python benchmarks/fpv_coupling.py [duration_s=600] [VARIANT:DT:ITERATIONS:TOL ...]
 
-Measured 2026-12-25 (2 cores), 600 s, coupling passes relaxed with Aitken's factor:
+Measured 2026-12-25 (2 cores, other runs beside it), 600 s, the coupling passes relaxed with
+Aitken's factor and the lines' re-steps at the first pass's finest sub-step level:
 
-- E1, one pass: mismatch 2.39 mm, flagged, 27.7 s; maximum tension L1-L4 3.86, 5.34, 5.53,
-  3.74 kN (not symmetric);
-- E1, 20 passes to 1e-5 m: 0.111 mm at 503.9 s, 5 of 12000 steps above 1e-5 m, flagged, 14.4 s;
-  3.86, 5.41, 5.41, 3.82 kN; second-half mean 1.8729, 2.0577, 2.0576, 1.8729 kN and std
-  0.4188, 0.8634, 0.8628, 0.4187 kN (symmetric);
+- E1, one pass: mismatch 2.39 mm, 11606 of 12000 steps above 1e-4 m, flagged, 27.7-45.8 s;
+  maximum tension L1-L4 3.86, 5.34, 5.53, 3.74 kN (not symmetric);
+- E1, 20 passes to 1e-5 m: 0.010 mm, 0 steps above 1e-5 m, not flagged, 20.9 s (1.5 ms a step);
+  3.81, 5.41, 5.41, 3.72 kN; second-half mean 1.8728, 2.0582, 2.0585, 1.8727 kN and std
+  0.4193, 0.8637, 0.8623, 0.4187 kN (symmetric);
 - B1, one pass: 8.79 mm, flagged, 70.5 s; 1.48, 1.05, 1.60, 2.36 kN;
-- B1, 20 passes to 1e-5 m: 2.08 mm at 277.3 s, 63 of 12000 steps above 1e-5 m, flagged, 107.5 s;
-  0.95, 0.78, 0.96, 2.54 kN; second-half mean 90, 158, 157, 91 N (symmetric to 0.6 %), std 50,
-  47, 42, 80 N (not).
+- B1, 20 passes to 1e-5 m: 0.92 mm at 159.3 s, 96 of 12000 steps above 1e-5 m, flagged, 139 s;
+  0.94, 0.97, 0.60, 2.02 kN; second-half mean 92, 157, 156, 93 N, std 58, 44, 43, 76 N (not
+  symmetric).
 
-Before the relaxation (plain fixed-point passes, 2026-12-24, another machine): E1 0.030 mm,
-B1 3.92 mm; on this machine the plain passes left E1 at 0.2 mm over 150 s.
+Relaxed passes with adaptive re-steps (earlier the same day): E1 0.111 mm at 503.9 s, 5 steps
+above 1e-5 m (the line integrator's sub-step choice flip-flopped between re-steps), flagged,
+14.4 s; B1 2.08 mm, 63 steps. Plain fixed-point passes (2026-12-24, another machine): E1
+0.030 mm, B1 3.92 mm; on this machine the plain passes left E1 at 0.2 mm over 150 s.
 
 And over 120 s of E1 (plain passes, before the relaxation): dt 0.025 s with one pass is worse than dt 0.05 s, mismatch 37 mm (129.5 kN
 on L4 by the flag's measure) and a maximum of 28.9 kN on L1 against 3.7 kN (a smaller dt does not

@@ -164,11 +164,12 @@ analyses:
     # Coupling: the float is light (1.1 t) and the wire stiff (EA/l of an element 1.8-3.5 MN/m), so
     # the staggered line-body step leaves the fairleads 1.8-3.3 mm from the body's with one pass:
     # flagged coupling_error, L1-L4 not symmetric in head seas. Iterated down to 1e-5 m (below the
-    # 0.054 mm the taut E1 wire tolerates; each pass relaxed with Aitken's factor), E1 in head seas
-    # over 600 s leaves 5 of 12000 steps above 1e-5 m (worst 0.11 mm: flagged), its statistics are
-    # symmetric (maxima L1 3.86 / L4 3.82 kN, L2 = L3 5.41 kN) and it runs 2x faster. The slack
-    # B1-D1 moorings stay flagged either way (B1: 8.8 mm with one pass, 2.1 mm iterated): see the
-    # README. python benchmarks/fpv_coupling.py re-measures it.
+    # 0.054 mm the taut E1 wire tolerates; passes relaxed with Aitken's factor, the lines' re-steps
+    # at a fixed sub-step level), E1 in head seas over 600 s ends every step within 1e-5 m (not
+    # flagged), its statistics are symmetric (means to 5e-5; maxima L1 3.81 / L4 3.72 kN,
+    # L2 = L3 5.41 kN) and it runs faster than one pass. The slack B1-D1 moorings stay flagged
+    # (B1: 8.8 mm with one pass, 0.92 mm iterated): see the README.
+    # python benchmarks/fpv_coupling.py re-measures it.
     coupling_iterations: 20
     coupling_tol: 1.0e-5
     output_dt: 0.2

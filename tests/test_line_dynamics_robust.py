@@ -21,7 +21,7 @@ from typer.testing import CliRunner
 from moorsim.analysis.line_dynamics_case import BodyMotion, run_line_dynamics
 from moorsim.case import load_case
 from moorsim.lines.fairlead_motion import fixed_motion
-from moorsim.lines.galpha_newton import C_LEVEL
+from moorsim.lines.galpha_newton import C_FINEST, C_FORCE, C_LEVEL, C_NREJECT, C_NSTEP
 from moorsim.lines.integrators import (SCHEME_GALPHA, new_snapshot_buffer, restore_state, snapshot_state,
                                        step_kernel)
 from moorsim.lines.line_dynamics import initial_state, simulate
@@ -168,6 +168,43 @@ def test_snapshot_restore_reproduces_steps_bit_for_bit():
         outs.append(np.array(rec))
         restore_state(st, buf)
     assert np.array_equal(outs[0], outs[1])
+
+
+def test_forced_substep_level_takes_uniform_substeps():
+    """A coupling re-step (``ctrl[C_FORCE] = level + 1``) takes 2^level equal sub-steps and rejects
+    none, so it cannot choose differently from one re-step to the next; at the level the adaptive
+    step refined to, it lands where the adaptive step did, to the integrator's own accuracy
+    (its tension-change limit: 1e-4 strain, 0.77 kN on this chain; measured 39 N, at level 4)."""
+    depth = 30.0
+    m, _, _ = _grounded_chain(depth)
+    st = initial_state(m, equilibrate=True)
+    p0 = st.r[-1].copy()
+    buf = new_snapshot_buffer(st)
+    dt = 0.046
+
+    def kin(t):
+        w = 2 * np.pi / 4.6
+        a = np.array([0.0, 0.0, 2.0])
+        return p0 + a * np.sin(w * t), a * w * np.cos(w * t), -a * w * w * np.sin(w * t)
+
+    t = 0.0
+    for k in range(400):  # into the motion, on until a step the adaptive integrator refines (a snap)
+        snapshot_state(st, buf)
+        assert step_kernel(m, st, t, dt, *kin(t), SCHEME_GALPHA, 0.8, 1e-7) == 0
+        if k >= 60 and st.ctrl[C_FINEST] >= 2:
+            break
+        t += dt
+    else:
+        pytest.fail("no refined step in 400")
+    level = int(st.ctrl[C_FINEST])
+    adaptive = st.seg_t.copy()
+    restore_state(st, buf)
+    n0, rej0 = st.ctrl[C_NSTEP], st.ctrl[C_NREJECT]
+    st.ctrl[C_FORCE] = level + 1.0
+    assert step_kernel(m, st, t, dt, *kin(t), SCHEME_GALPHA, 0.8, 1e-7) == 0
+    assert st.ctrl[C_NSTEP] - n0 == 2 ** level and st.ctrl[C_NREJECT] == rej0
+    assert st.ctrl[C_FINEST] == level
+    assert np.max(np.abs(st.seg_t - adaptive)) <= 1e-4 * 7.697e6
 
 
 def test_seabed_friction_jacobian_matches_finite_differences():

@@ -86,7 +86,8 @@ iterations), ``C_NSTEP`` (steps), ``C_NFREEZE`` (steps that froze contact),
 ``C_EASY`` (1 if the last step was easy, see above), ``C_LEVEL`` (sub-step
 level of the last sub-step), ``C_NREJECT`` (sub-steps rejected by the tension
 limit), ``C_XMIN_F .. C_XMAX_S`` (tension extremes at inner sub-step ends),
-``C_TREF`` (the line's tension scale, N).
+``C_TREF`` (the line's tension scale, N), ``C_FORCE`` / ``C_FINEST`` (a forced
+uniform sub-step level; the finest level of the last step).
 ``C_NSTEP`` counts accepted sub-steps.
 """
 from __future__ import annotations
@@ -106,7 +107,11 @@ _, C_JH, C_JRHO, C_JFREE, C_ETA, C_NFACT, C_NFORCE, C_NSTEP, C_NFREEZE, C_EASY, 
 C_XMIN_F, C_XMAX_F, C_XMIN_A, C_XMAX_A, C_XMIN_S, C_XMAX_S = range(12, 18)
 #: the line's tension scale (N): its largest segment tension when first stepped (0 = not yet set)
 C_TREF = 18
-N_CTRL = 19
+#: ``level + 1`` to take every sub-step of the next step at that level, without the tension
+#: test or regrowth (a coupling re-step, :func:`moorsim.analysis.time_domain.mooring_kernels.fix_substeps`);
+#: 0: adaptive. ``C_FINEST``: the finest sub-step level of the last step.
+C_FORCE, C_FINEST = 19, 20
+N_CTRL = 21
 
 #: fresh-Jacobian Newton iterations after which each node's seabed contact status is frozen
 FREEZE_CONTACT_AFTER = 4
@@ -316,7 +321,15 @@ def galpha_step(model, st, t, dt, fp, fv, fa, rho_inf, xtol) -> int:
     # redone with the full Newton method if the modified one fails, then at
     # half the step if that fails too or if it changed a segment's elastic
     # strain by more than DSTRAIN_MAX (a snap: resolve its tension front).
-    level = int(ctrl[C_LEVEL]) - 1 if ctrl[C_LEVEL] > 1.0 else 0
+    # A forced level (a coupling re-step): uniform sub-steps, no tension test, no regrowth, so
+    # the step is a smooth function of the fairlead path (the adaptive choice flip-flopped between
+    # re-steps of one body step and stalled its coupling iteration)
+    forced = int(ctrl[C_FORCE]) - 1
+    if forced >= 0:
+        level = forced
+    else:
+        level = int(ctrl[C_LEVEL]) - 1 if ctrl[C_LEVEL] > 1.0 else 0
+    finest = level
     done = 0  # sub-steps of size dt / 2^MAX_LEVEL done (integer time keeping)
     for c in range(C_XMIN_F, C_XMAX_S + 1, 2):
         ctrl[c] = np.inf
@@ -327,6 +340,7 @@ def galpha_step(model, st, t, dt, fp, fv, fa, rho_inf, xtol) -> int:
         # sizes are powers of two of the unit and every sub-step starts on a
         # multiple of its size, so it never crosses the end of the step
         size = unit >> level
+        finest = max(finest, level)
         if done + size > unit:
             size = unit - done
         h = dt * size / unit
@@ -438,7 +452,7 @@ def galpha_step(model, st, t, dt, fp, fv, fa, rho_inf, xtol) -> int:
                 jvalid = False
             prev = dmax
         jump = 0.0
-        if status == ST_OK and level < MAX_LEVEL:
+        if status == ST_OK and level < MAX_LEVEL and forced < 0:
             jump = _tension_jump(model.l0, model.ea, model.tab_start, model.tab_strain, model.tab_tension, r0, r1,
                                  ctrl[C_TREF])
         for i in range(n):
@@ -451,7 +465,7 @@ def galpha_step(model, st, t, dt, fp, fv, fa, rho_inf, xtol) -> int:
                 _tension_extremes(model.l0, model.ea, model.ba, model.tab_start, model.tab_strain,
                                   model.tab_tension, r1, v1, ctrl)
             # grow again after an easy sub-step that ends on a boundary of the larger size
-            if level > 0 and jump < 0.25 and (done % (2 * size)) == 0:
+            if forced < 0 and level > 0 and jump < 0.25 and (done % (2 * size)) == 0:
                 level -= 1
             continue
         # reject: back to the start of the sub-step
@@ -479,6 +493,7 @@ def galpha_step(model, st, t, dt, fp, fv, fa, rho_inf, xtol) -> int:
             continue
         break
     ctrl[C_LEVEL] = level
+    ctrl[C_FINEST] = finest
     if status != ST_OK:
         info[I_STATUS] = status
         info[I_TIME] = t + dt

@@ -26,8 +26,8 @@ from numba import njit
 from .body_kernels import (B_DT, S_CHUNK, S_LINE_FAILED, S_LINE_UNSTABLE, S_NONFINITE, S_OK, commit_body,
                            finite_state, newton, predict)
 from .load_kernels import rotation
-from .mooring_kernels import (collect, mismatch, qs_break, record_breaks, relaxed_pose, restore_lines, save_lines,
-                              step_lines)
+from .mooring_kernels import (collect, force_substeps, keep_finest, mismatch, qs_break, record_breaks, relaxed_pose,
+                              restore_lines, save_lines, step_lines)
 
 C_STEP, C_NEWTON, C_SAMPLE, C_FAILED, C_RESTEPS, C_UNCONV, C_UNRESOLVED = range(7)
 
@@ -133,6 +133,7 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
     status = np.zeros(len(models), dtype=np.int64)
     target = np.empty(6)  # the pose the lines are driven to in a coupling pass
     r_prev = np.zeros((rb.shape[0], 3))  # the previous pass's fairlead residual
+    finest = np.zeros(rb.shape[0])  # each line's finest sub-step level in the first pass
     while counters[C_STEP] < n1:
         n = counters[C_STEP]
         t = n * dt
@@ -156,13 +157,18 @@ def advance_dynamic(body, rad, env, wk, x, v, a, a_prev, models, states, dyn, it
             if snapshot:
                 target[:] = x_driven
                 omega = relaxed_pose(rb, on_body, target, wk.x1, outer, omega, r_prev, P0, P1)
+                if outer == 0:
+                    keep_finest(states, finest)
                 restore_lines(states, snaps)
+                force_substeps(states, finest, True)
                 bad = _lines_over_step(models, states, dyn, x, v, target, t, dt, status)
                 if bad >= 0:
                     counters[C_FAILED] = bad
                     return S_LINE_UNSTABLE
                 collect(states, index, rb, on_body, target, False, lf, lp, la, lt, P0, F_line)
                 counters[C_RESTEPS] += 1
+        if snapshot:
+            force_substeps(states, finest, False)
         bad = finite_state(wk)
         if bad >= 0:
             counters[C_FAILED] = bad % 6

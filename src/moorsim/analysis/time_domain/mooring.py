@@ -18,7 +18,9 @@ outputs.  The coupling (see :mod:`.coupling`) calls, per body step:
 3. :meth:`resync` (when ``coupling_iterations > 1``): if the fairleads moved
    more than ``tol`` from where the lines were driven, the lines are put back
    to the start of the step and stepped again, driven towards the corrected
-   motion with Aitken's relaxation (:func:`.mooring_kernels.relaxed_pose`).
+   motion with Aitken's relaxation (:func:`.mooring_kernels.relaxed_pose`),
+   every sub-step at the first pass's finest level
+   (:func:`.mooring_kernels.force_substeps`).
 4. :meth:`commit`: accept the step (line breaks of quasi-static lines are
    detected here).
 """
@@ -33,6 +35,7 @@ from moorsim.conventions import rotation_matrix
 from moorsim.errors import CaseError, ConvergenceError, InstabilityError
 from moorsim.lines.integrators import (I_BROKEN, I_TBROKE, SCHEMES, new_snapshot_buffer, restore_state,
                                        snapshot_state, step_kernel)
+from moorsim.lines.galpha_newton import C_FINEST, C_FORCE
 from moorsim.lines.line_dynamics import _raise_status, initial_state
 from moorsim.lines.lumped_mass import P_TBREAK, P_TENSBREAK, P_VMAX, LineModel
 from moorsim.lines.catenary import DEFAULT_TOL
@@ -349,8 +352,12 @@ class DynamicMooring:
             self._omega = relaxed_pose(self.rb_all, self._on_body, target, np.asarray(x1, float), self._pass,
                                        self._omega, self._r_prev, np.empty_like(self._r_prev),
                                        np.empty_like(self._r_prev))
+            if self._pass == 0:
+                self._finest = np.array([st.ctrl[C_FINEST] for st in self.states])
             self._pass += 1
             self._restore()
+            for st, level in zip(self.states, self._finest):  # as mooring_kernels.force_substeps
+                st.ctrl[C_FORCE] = level + 1.0
             self._step_lines(t, dt, x0, v0, target)
             self._F_line = self._collect(target)
             self.resteps += 1
@@ -363,6 +370,8 @@ class DynamicMooring:
         return float(np.sqrt(np.max(np.sum((a - b) ** 2, axis=1)))) if len(self.states) else 0.0
 
     def commit(self, t1: float, x1: np.ndarray, v1: np.ndarray) -> None:
+        for st in self.states:  # the next step's sub-steps adaptive again
+            st.ctrl[C_FORCE] = 0.0
         end = self.fairlead_mismatch(x1)
         if end > self.mismatch:
             self.mismatch, self.mismatch_time = end, float(t1)

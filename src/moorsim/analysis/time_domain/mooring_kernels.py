@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit, prange
 from numba.typed import List
 
+from moorsim.lines.galpha_newton import C_FINEST, C_FORCE
 from moorsim.lines.integrators import restore_state, snapshot_state, step_kernel
 from moorsim.lines.step_checks import I_BROKEN, I_TBROKE
 
@@ -239,6 +240,25 @@ def relaxed_pose(rb, on_body, d, x1, k, omega, r_prev, Pa, Pb) -> float:
     for i in range(6):
         d[i] += w * (x1[i] - d[i])
     return w
+
+
+@njit(cache=True)
+def keep_finest(states, finest) -> None:
+    """After a body step's first pass: each line's finest sub-step level into ``finest`` (nl,)
+    (a restore puts the integrator memory back, this with it)."""
+    for k in range(len(states)):
+        finest[k] = states[k].ctrl[C_FINEST]
+
+
+@njit(cache=True)
+def force_substeps(states, finest, on: bool) -> None:
+    """Coupling re-steps take every sub-step at the first pass's finest level (``on``), so that
+    the lines' step is a smooth function of the pose they are driven to: left adaptive, the
+    implicit integrator's accept/refine choice flip-flopped between re-steps near its threshold
+    (FPV wire, E1: one sub-step more or fewer from pass to pass) and the iteration stalled at
+    10-40 um. ``on = False``: adaptive again for the next body step."""
+    for k in range(len(states)):
+        states[k].ctrl[C_FORCE] = finest[k] + 1.0 if on else 0.0
 
 
 @njit(cache=True)
