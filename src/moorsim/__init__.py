@@ -8,6 +8,10 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+from . import kernel_cache as _kernel_cache  # noqa: E402  (before any kernel module compiles)
+
+_kernel_cache.configure()
+
 __all__ = ["catenary", "solve_line", "__version__"]
 
 
