@@ -137,22 +137,26 @@ def test_held_nodes_report_no_contact_and_grounded_nodes_rest_at_closed_form_hei
         np.testing.assert_allclose(cp[-1, 1:-1], wsub * m.node_len[1:-1] / m.c_area[1:-1], rtol=1e-3)
 
 
-def test_snapshot_restore_reproduces_steps_bit_for_bit():
-    """After snapshot -> steps -> restore -> same steps, every output is identical
-    (the implicit integrator keeps its Newton matrix, sub-step level and
-    convergence rate in the state)."""
-    depth = 30.0
-    m, _, _ = _grounded_chain(depth)
+def _heaving_grounded_chain():
+    """The grounded chain in its equilibrium, its fairlead to be heaved 2 m at 4.6 s: model, state,
+    a snapshot buffer, the step (s) and the fairlead kinematics ``kin(t) -> (p, v, a)``."""
+    m, _, _ = _grounded_chain(30.0)
     st = initial_state(m, equilibrate=True)
     p0 = st.r[-1].copy()
-    buf = new_snapshot_buffer(st)
-    dt = 0.046
 
     def kin(t):
         w = 2 * np.pi / 4.6
         a = np.array([0.0, 0.0, 2.0])
         return p0 + a * np.sin(w * t), a * w * np.cos(w * t), -a * w * w * np.sin(w * t)
 
+    return m, st, new_snapshot_buffer(st), 0.046, kin
+
+
+def test_snapshot_restore_reproduces_steps_bit_for_bit():
+    """After snapshot -> steps -> restore -> same steps, every output is identical
+    (the implicit integrator keeps its Newton matrix, sub-step level and
+    convergence rate in the state)."""
+    m, st, buf, dt, kin = _heaving_grounded_chain()
     t = 0.0
     for _ in range(60):  # into the motion, with a kept Newton matrix
         assert step_kernel(m, st, t, dt, *kin(t), SCHEME_GALPHA, 0.8, 1e-7) == 0
@@ -175,18 +179,7 @@ def test_forced_substep_level_takes_uniform_substeps():
     none, so it cannot choose differently from one re-step to the next; at the level the adaptive
     step refined to, it lands where the adaptive step did, to the integrator's own accuracy
     (its tension-change limit: 1e-4 strain, 0.77 kN on this chain; measured 39 N, at level 4)."""
-    depth = 30.0
-    m, _, _ = _grounded_chain(depth)
-    st = initial_state(m, equilibrate=True)
-    p0 = st.r[-1].copy()
-    buf = new_snapshot_buffer(st)
-    dt = 0.046
-
-    def kin(t):
-        w = 2 * np.pi / 4.6
-        a = np.array([0.0, 0.0, 2.0])
-        return p0 + a * np.sin(w * t), a * w * np.cos(w * t), -a * w * w * np.sin(w * t)
-
+    m, st, buf, dt, kin = _heaving_grounded_chain()
     t = 0.0
     for k in range(400):  # into the motion, on until a step the adaptive integrator refines (a snap)
         snapshot_state(st, buf)
