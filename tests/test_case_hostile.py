@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 import yaml
 from fuzz_cases import Hang, hang_guard
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from moorsim.case import case_from_dict, load_case, load_case_data
@@ -149,6 +149,7 @@ _json = st.recursive(st.none() | st.booleans() | st.integers() | st.floats() | s
 
 @settings(max_examples=300, deadline=None)
 @given(value=_json, limit=st.integers(4, 120))
+@example(value=604_462_909_807_314_587_353_088, limit=4)  # 2**79: was the placeholder, not "604..."
 def test_short_repr_is_repr_cut_to_the_limit(value, limit):
     full = repr(value)
     short = short_repr(value, limit)
@@ -427,7 +428,7 @@ def test_the_parsers_own_depth_limit_reads_as_moorsims():
     assert f"nested more than {MAX_DEPTH} deep" in str(err) and str(err).startswith("x.yaml:1:1003")
 
 
-@pytest.mark.parametrize("value, shown", [(1.0e308, "1e+308"), (-1e31, "-1e+31"), (10 ** 400, "<integer of about 400 digits>")])
+@pytest.mark.parametrize("value, shown", [(1.0e308, "1e+308"), (-1e31, "-1e+31"), (10 ** 400, "1" + "0" * 36 + "...")])
 def test_a_number_beyond_physical_magnitude_is_named(value, shown):
     """Found by the long fuzz run: ``diameter: 1.0e+308`` is finite, passed the schema and overflowed
     the first ``diameter ** 2`` (OverflowError, a traceback). Any number is held to 1e30 before validation."""

@@ -15,6 +15,9 @@ from typing import Any
 __all__ = ["short_list", "short_repr", "short_text"]
 
 _ELLIPSIS = "..."
+# integers longer than this (about 4500 digits) are never printed: beyond Python's default
+# limit of 4300 digits, and still bounded if a user lifted that limit
+_INT_BITS = 15_000
 _OTHER = reprlib.Repr()
 _OTHER.maxstring = _OTHER.maxother = 80
 
@@ -74,11 +77,16 @@ def _pieces(value: Any, budget: int, active: set[int]) -> Iterator[str]:
         yield repr(value)
         return
     if isinstance(value, int):
-        # Python refuses to print integers of more than 4300 digits (and it takes time)
-        if value.bit_length() > 3 * budget + 64:
-            yield f"<integer of about {int(value.bit_length() * math.log10(2))} digits>"
-        else:
-            yield repr(value)
+        # Python refuses to print integers of more than 4300 digits (sys.get_int_max_str_digits);
+        # below that repr is quick whatever the budget (a cut at the budget's bits, as before,
+        # turned a 24-digit integer into the placeholder: found by tests/test_case_hostile.py)
+        text = None
+        if value.bit_length() <= _INT_BITS:
+            try:
+                text = repr(value)
+            except ValueError:  # above the interpreter's digit limit
+                pass
+        yield text if text is not None else f"<integer of about {int(value.bit_length() * math.log10(2))} digits>"
         return
     if isinstance(value, float):
         yield repr(value)
