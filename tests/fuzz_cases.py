@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import math
+import os
 import re
 import signal
 from pathlib import Path
@@ -17,6 +18,12 @@ from typing import Any
 
 import yaml
 from hypothesis import strategies as st
+
+#: MOORSIM_FUZZ_RANDOM=1: the long fuzz runs draw new examples each time (exploration; a find is
+#: then added as a test of its own, as test_case_hostile.py's magnitude test). Otherwise they are
+#: derandomised like the rest (tests/conftest.py), so that a CI run fails only on a change of
+#: moorsim's, not on the draw.
+RANDOM = os.environ.get("MOORSIM_FUZZ_RANDOM") == "1"
 
 ROOT = Path(__file__).resolve().parents[1]
 YAML_SEEDS = sorted((ROOT / "examples").glob("*.yaml")) + sorted((ROOT / "tests" / "data").glob("*.yaml"))

@@ -15,10 +15,9 @@ The default suite runs 150 + 150 examples through ``load_case`` and 10 through t
 from __future__ import annotations
 
 import logging
-import os
-
 import pytest
 from fuzz_cases import (
+    RANDOM,
     Hang,
     check_case_error_message,
     corrupted_data,
@@ -33,10 +32,6 @@ from moorsim.case import Case, load_case
 from moorsim.cli import app
 from moorsim.errors import CaseError
 
-#: MOORSIM_FUZZ_RANDOM=1: the long run draws new examples each time (exploration; a find is then
-#: added as a test of its own, as test_case_hostile.py's magnitude test). Otherwise it is
-#: derandomised like the rest, so that a CI run fails only on a change of moorsim's, not on the draw.
-RANDOM = os.environ.get("MOORSIM_FUZZ_RANDOM") == "1"
 # generous: an honest load of these files takes well under a second
 HANG_SECONDS = 120
 FUZZ = settings(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],

@@ -11,10 +11,9 @@ bounded time, with nothing else escaping.
 from __future__ import annotations
 
 import logging
-import os
 
 import pytest
-from fuzz_cases import Hang, check_case_error_message, corrupted_moordyn, hang_guard
+from fuzz_cases import RANDOM, Hang, check_case_error_message, corrupted_moordyn, hang_guard
 from hypothesis import HealthCheck, given, settings
 
 from moorsim.case import load_case
@@ -49,7 +48,7 @@ def test_fuzz_moordyn_files(case, tmp_path_factory):
 
 
 @pytest.mark.slow
-@settings(FUZZ, max_examples=3000, derandomize=os.environ.get("MOORSIM_FUZZ_RANDOM") != "1")
+@settings(FUZZ, max_examples=3000, derandomize=not RANDOM)
 @given(case=corrupted_moordyn())
 def test_fuzz_moordyn_files_long(case, tmp_path_factory):
     kind, text = case

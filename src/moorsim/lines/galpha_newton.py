@@ -108,7 +108,7 @@ C_XMIN_F, C_XMAX_F, C_XMIN_A, C_XMAX_A, C_XMIN_S, C_XMAX_S = range(12, 18)
 #: the line's tension scale (N): its largest segment tension when first stepped (0 = not yet set)
 C_TREF = 18
 #: ``level + 1`` to take every sub-step of the next step at that level, without the tension
-#: test or regrowth (a coupling re-step, :func:`moorsim.analysis.time_domain.mooring_kernels.fix_substeps`);
+#: test or regrowth (a coupling re-step, :func:`moorsim.analysis.time_domain.mooring_kernels.force_substeps`);
 #: 0: adaptive. ``C_FINEST``: the finest sub-step level of the last step.
 C_FORCE, C_FINEST = 19, 20
 N_CTRL = 21

@@ -248,6 +248,7 @@ class DynamicMooring:
         self.resteps = 0
         self._on_body = np.ascontiguousarray(self.body_mask[:, 0])
         self._r_prev = np.zeros((self.rb_all.shape[0], 3))
+        self._P_work = (np.empty_like(self._r_prev), np.empty_like(self._r_prev))  # relaxed_pose's
         self._pass, self._omega = 0, 1.0
         # the initial line forces (lines in their lumped-mass equilibrium)
         self._F_line = self._collect(np.asarray(x_ref, float), initial=True)
@@ -350,8 +351,7 @@ class DynamicMooring:
         if mis > self.tol and self.snapshot:
             target = self._x_driven.copy()
             self._omega = relaxed_pose(self.rb_all, self._on_body, target, np.asarray(x1, float), self._pass,
-                                       self._omega, self._r_prev, np.empty_like(self._r_prev),
-                                       np.empty_like(self._r_prev))
+                                       self._omega, self._r_prev, *self._P_work)
             if self._pass == 0:
                 self._finest = np.array([st.ctrl[C_FINEST] for st in self.states])
             self._pass += 1
