@@ -56,3 +56,46 @@ def test_runs_needing_the_database_use_both_workers():
     assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
     pids = {out[f"run:{i}"].value for i in range(8)}
     assert len(pids) == 2, pids
+
+
+def _started(name: str, db: bytes) -> tuple[str, float]:
+    t = time.time()
+    time.sleep(0.2)
+    return name, t
+
+
+def test_by_priority_puts_the_costliest_first_and_each_task_after_its_needs():
+    from moorsim.batch.cluster import by_priority
+
+    tasks = [TaskSpec("statics:base", _database, kind="statics", weight=200.0),
+             TaskSpec("frequency:base", _run, (0,), deps={"db": "statics:base"}, kind="frequency", weight=2000.0),
+             TaskSpec("run:qs", _run, (1,), kind="run", weight=1e5),
+             TaskSpec("run:dyn", _run, (2,), kind="run", weight=2e6),
+             TaskSpec("after:dyn", _run, (3,), deps={"db": "run:dyn"}, kind="run", weight=3e6),
+             TaskSpec("database:a", _database, kind="database", weight=2000.0)]
+    order = [t.key for t in by_priority(tasks)]
+    assert order == ["database:a", "run:dyn", "after:dyn", "run:qs", "statics:base", "frequency:base"]
+    # ties keep the plan's order; a need outside the list is taken as met
+    same = [TaskSpec(f"run:{i}", _run, (i,), deps={"db": "database:x"}, kind="run", weight=5.0) for i in range(5)]
+    assert [t.key for t in by_priority(same)] == [f"run:{i}" for i in range(5)]
+
+
+def test_the_longest_task_that_needs_the_database_starts_first():
+    """One worker: the plan lists the frequency domain (light) before a long run; the run starts first.
+
+    Submitted in plan order, the idle worker took whatever arrived first (the FPSO's frequency
+    domain and a quasi-static run while its dynamic runs waited).
+    """
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        tasks = [TaskSpec("database:a", _database, kind="database", weight=2000.0),
+                 TaskSpec("frequency:base", _started, ("frequency",), deps={"db": "database:a"}, kind="frequency",
+                          weight=2000.0),
+                 TaskSpec("run:qs", _started, ("qs",), deps={"db": "database:a"}, kind="run", weight=1e5),
+                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
+        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
+    starts = sorted((out[k].value[1], out[k].value[0]) for k in ("frequency:base", "run:qs", "run:dyn"))
+    assert [name for _, name in starts] == ["dyn", "qs", "frequency"]

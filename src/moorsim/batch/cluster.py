@@ -18,8 +18,10 @@ tasks again on the others; a task that kills three workers is recorded as failed
 """
 from __future__ import annotations
 
+import heapq
 import logging
 import os
+import threading
 import uuid
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -29,7 +31,8 @@ from moorsim.errors import MoorsimError
 
 from .outcome import SINGLE_THREAD_ENV, TOPIC, Outcome, call, set_local_sink
 
-__all__ = ["DaskExecutor", "Executor", "SerialExecutor", "TaskSpec", "default_workers", "open_executor"]
+__all__ = ["DaskExecutor", "Executor", "SerialExecutor", "TaskSpec", "by_priority", "default_workers", "open_executor",
+           "wait_closed"]
 
 LOG = logging.getLogger("moorsim.batch")
 
@@ -129,10 +132,8 @@ class DaskExecutor:
         def submit(t: TaskSpec) -> None:
             kwargs = dict(t.kwargs)
             kwargs.update({name: futures[dep] for name, dep in t.deps.items()})
-            # databases first (everything waits on them), then the longest tasks first
-            priority = 10**9 if t.kind == "database" else int(min(t.weight, 10**8))
             fut = self.client.submit(call, t.key, t.fn, t.args, kwargs, key=f"moorsim-{batch}-{t.key}",
-                                     pure=False, priority=priority)
+                                     pure=False, priority=_priority(t))
             futures[t.key] = fut
             by_future[fut.key] = t.key
 
@@ -142,14 +143,12 @@ class DaskExecutor:
             # made it every run would queue there and reach the others only by work stealing
             # (8 semi runs on 2 workers: the last one idled about 2 s for it).
             later = _needing(tasks, {t.key for t in tasks if t.kind == "database"})
-            for t in tasks:
-                if t.key not in later:
-                    submit(t)
+            for t in by_priority([t for t in tasks if t.key not in later]):
+                submit(t)
             if later:
                 self._spread([futures[t.key] for t in tasks if t.kind == "database"])
-                for t in tasks:
-                    if t.key in later:
-                        submit(t)
+                for t in by_priority([t for t in tasks if t.key in later]):
+                    submit(t)
             out: dict[str, Outcome] = {}
             for fut, res in as_completed(list(futures.values()), with_results=True, raise_errors=False):
                 key = by_future[fut.key]
@@ -174,6 +173,46 @@ class DaskExecutor:
             self.client.replicate(shared)
         except Exception as exc:  # a worker gone meanwhile: its tasks are placed elsewhere anyway
             LOG.debug("database not copied to every worker: %s", exc)
+
+
+def _priority(t: TaskSpec) -> int:
+    """Dask priority (higher first): databases (everything waits on them), then the costliest tasks."""
+    return 10**9 if t.kind == "database" else int(min(t.weight, 10**8))
+
+
+def by_priority(tasks: list[TaskSpec]) -> list[TaskSpec]:
+    """``tasks`` in submission order: highest :func:`_priority` first, each after the tasks it needs.
+
+    The order matters, not only the priorities: the scheduler gives a task to an idle worker
+    as soon as the task arrives, before it has seen the tasks submitted after it. Submitted in
+    plan order, the FPSO's frequency domain and a 6 s quasi-static run took the two workers
+    while its two 50-66 s dynamic runs waited (the longest tasks first keeps the last worker's
+    tail short). Kahn's topological sort with a heap; ties keep the plan order. Dependencies
+    on tasks outside ``tasks`` (submitted before) are taken as met.
+    """
+    keys = {t.key for t in tasks}
+    waiting = {t.key: sum(1 for d in set(t.deps.values()) if d in keys) for t in tasks}
+    users: dict[str, list[int]] = {}
+    for i, t in enumerate(tasks):
+        for d in set(t.deps.values()):
+            if d in keys:
+                users.setdefault(d, []).append(i)
+    ready = [(-_priority(t), i) for i, t in enumerate(tasks) if waiting[t.key] == 0]
+    heapq.heapify(ready)
+    out: list[TaskSpec] = []
+    while ready:
+        _, i = heapq.heappop(ready)
+        t = tasks[i]
+        out.append(t)
+        for j in users.get(t.key, ()):
+            u = tasks[j]
+            waiting[u.key] -= 1
+            if waiting[u.key] == 0:
+                heapq.heappush(ready, (-_priority(u), j))
+    if len(out) != len(tasks):  # a cycle cannot be planned (Plan.add refuses it); keep the rest in order
+        seen = {t.key for t in out}
+        out.extend(t for t in tasks if t.key not in seen)
+    return out
 
 
 def _needing(tasks: list[TaskSpec], keys: set[str]) -> set[str]:
@@ -232,5 +271,30 @@ def open_executor(workers: int | None = None, scheduler: str | None = None, n_ta
     try:
         yield DaskExecutor(client, f"local Dask cluster, {n} worker processes x 1 thread")
     finally:
+        # The workers are done: they shut down (about 1.5 s for two) while the driver
+        # post-processes. :func:`wait_closed` waits for it.
+        closer = threading.Thread(target=_close_cluster, args=(client, cluster), name="moorsim-cluster-close")
+        with _CLOSING_LOCK:
+            _CLOSING.append(closer)
+        closer.start()
+
+
+_CLOSING: list[threading.Thread] = []
+_CLOSING_LOCK = threading.Lock()
+
+
+def _close_cluster(client: Any, cluster: Any) -> None:
+    try:
         client.close()
+    finally:
         cluster.close()
+
+
+def wait_closed(timeout: float | None = 60.0) -> None:
+    """Wait until every local cluster opened by :func:`open_executor` has shut down."""
+    with _CLOSING_LOCK:
+        pending = list(_CLOSING)
+    for th in pending:
+        th.join(timeout)
+    with _CLOSING_LOCK:
+        _CLOSING[:] = [th for th in _CLOSING if th.is_alive()]

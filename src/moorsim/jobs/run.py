@@ -65,6 +65,7 @@ def run_case(case: Case, out_dir: str | Path, progress: Callable[[str], None] | 
     that fails is recorded in ``summary["report"]`` (status ``failed``) and is not one of
     the ``failures``: every result is already on disk, and ``moorsim report`` can try again.
     """
+    from moorsim.batch.cluster import wait_closed
     from moorsim.batch.monitor import Monitor
     from moorsim.batch.outcome import capture_logs
     from moorsim.case.yaml_io import write_yaml
@@ -80,7 +81,10 @@ def run_case(case: Case, out_dir: str | Path, progress: Callable[[str], None] | 
     own_monitor = monitor is None
     try:
         with capture_logs(_DriverSink(mon)):
-            summary = _run_batch(case, out, say, base_dir, workers, scheduler, mon)
+            try:
+                summary = _run_batch(case, out, say, base_dir, workers, scheduler, mon)
+            finally:
+                wait_closed()  # a local cluster shuts down while the results are post-processed
     finally:
         if own_monitor:
             mon.close()
