@@ -99,3 +99,38 @@ def test_the_longest_task_that_needs_the_database_starts_first():
     assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
     starts = sorted((out[k].value[1], out[k].value[0]) for k in ("frequency:base", "run:qs", "run:dyn"))
     assert [name for _, name in starts] == ["dyn", "qs", "frequency"]
+
+
+def _slow_database() -> bytes:
+    time.sleep(4.0)  # longer than QUICK_DATABASE_S: a BEM being computed
+    return b"x"
+
+
+def _statics(name: str) -> tuple[str, float]:
+    return _started(name, b"")
+
+
+def test_statics_wait_for_the_runs_unless_a_database_is_being_computed():
+    """A cached database: the long run starts before the statics (which no task needs). A database
+    that takes longer than QUICK_DATABASE_S: the statics run on the other worker meanwhile."""
+    from distributed import Client, LocalCluster
+
+    from moorsim.batch.cluster import QUICK_DATABASE_S
+
+    assert QUICK_DATABASE_S < 4.0
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
+                 TaskSpec("database:a", _database, kind="database", weight=2000.0),
+                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
+        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    assert out["run:dyn"].value[1] < out["statics:base"].value[1]
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        t0 = time.time()
+        tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
+                 TaskSpec("database:a", _slow_database, kind="database", weight=2000.0),
+                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
+        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    assert all(o.ok for o in out.values())
+    assert out["statics:base"].value[1] - t0 < 4.0 <= out["run:dyn"].value[1] - t0

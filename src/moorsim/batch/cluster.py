@@ -143,11 +143,25 @@ class DaskExecutor:
             # made it every run would queue there and reach the others only by work stealing
             # (8 semi runs on 2 workers: the last one idled about 2 s for it).
             later = _needing(tasks, {t.key for t in tasks if t.kind == "database"})
-            for t in by_priority([t for t in tasks if t.key not in later]):
-                submit(t)
-            if later:
-                self._spread([futures[t.key] for t in tasks if t.kind == "database"])
-                for t in by_priority([t for t in tasks if t.key in later]):
+            first = [t for t in tasks if t.key not in later]
+            if not later:
+                for t in by_priority(first):
+                    submit(t)
+            else:
+                for t in by_priority([t for t in first if t.kind == "database"]):
+                    submit(t)
+                shared = [futures[t.key] for t in tasks if t.kind == "database"]
+                first = [t for t in first if t.kind != "database"]
+                # The statics need no database. Were they submitted now they would take the free
+                # workers while a database loaded from the cache (0.4 s), and the longest runs
+                # would start after them (the FPSO: a 56 s run 3.7 s late, on the critical path).
+                # Only while a database is being computed (a BEM, minutes) do they use the wait.
+                if not _done_within(shared, QUICK_DATABASE_S):
+                    for t in by_priority(first):
+                        submit(t)
+                    first = []
+                self._spread(shared)
+                for t in by_priority(first + [t for t in tasks if t.key in later]):
                     submit(t)
             out: dict[str, Outcome] = {}
             for fut, res in as_completed(list(futures.values()), with_results=True, raise_errors=False):
@@ -173,6 +187,21 @@ class DaskExecutor:
             self.client.replicate(shared)
         except Exception as exc:  # a worker gone meanwhile: its tasks are placed elsewhere anyway
             LOG.debug("database not copied to every worker: %s", exc)
+
+
+#: a database that is ready within this many seconds (s) was read from the cache, not computed
+QUICK_DATABASE_S = 3.0
+
+
+def _done_within(futures: list, timeout: float) -> bool:
+    """Whether every future finished (well or not) within ``timeout`` seconds."""
+    from distributed import wait
+
+    try:
+        wait(futures, timeout=timeout)
+    except TimeoutError:  # the builtin, which distributed.wait raises
+        return False
+    return True
 
 
 def _priority(t: TaskSpec) -> int:

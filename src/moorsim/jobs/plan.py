@@ -94,11 +94,24 @@ class Plan:
         return heavy if heavy > 1 else 1
 
 
-def weight(kind: str, steps: float = 0.0, dynamic: bool = False, n_lines: int = 1) -> float:
-    """Expected relative cost of a task (for the ETA and the order): about one unit per body step."""
+#: expected cost of the frequency domain per sea state, and of its figures, in :func:`weight`'s units: a
+#: quasi-static run costs about 2e4 units a second (the FPSO's, 54 000 steps x 12 lines: 1.2e5 for 6 s);
+#: the FPSO's frequency domain took 7.5 s in process for its two sea states, 5 s of it figures
+FREQUENCY_SEA_STATE, FREQUENCY_FIGURES = 2.5e4, 1.0e5
+
+
+def weight(kind: str, steps: float = 0.0, dynamic: bool = False, n_lines: int = 1, figures: bool = False) -> float:
+    """Expected relative cost of a task (for the ETA and the order): about one unit per body step.
+
+    For ``frequency``, ``steps`` is its number of sea states (default 1) and ``figures`` whether
+    it draws them. The order is longest first, so the units only need to rank tasks of
+    different kinds roughly right.
+    """
     if kind in ("run", "decay"):
         return max(1.0, steps) * (1.0 + (3.0 * n_lines if dynamic else 0.1 * n_lines))
-    return {"statics": 200.0, "database": 2000.0, "frequency": 2000.0}.get(kind, 100.0)
+    if kind == "frequency":
+        return FREQUENCY_SEA_STATE * max(1.0, steps) + (FREQUENCY_FIGURES if figures else 0.0)
+    return {"statics": 200.0, "database": 2000.0}.get(kind, 100.0)
 
 
 def outcome_value(outcomes: dict[str, Any], key: str) -> Any:

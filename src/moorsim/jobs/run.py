@@ -336,7 +336,9 @@ def _plan_frequency(case: Case, variants: list, out: Path, plan: Any) -> dict:
         key = f"frequency:{label or ''}"
         plan.add(TaskSpec(key, frequency_task, (vcase, str(folder), label or "", plan.base_dir),
                           {"figures": label is None}, deps={"db": db}, label=f"{tag}: frequency domain",
-                          kind="frequency", weight=weight("frequency")))
+                          kind="frequency",
+                          weight=weight("frequency", len(vcase.analyses.frequency.sea_states) if vcase.analyses.frequency
+                                        else 1, figures=label is None)))
         keys[label] = key
     return {"keys": keys, "variants": [(v, vc, err) for v, vc, err in variants]}
 
