@@ -16,8 +16,12 @@ on both measures. The machine's load average is printed before and after each ba
 shared machine the efficiency is only as good as the cores left free by others (with a load of
 L on C cores, two workers get roughly min(2, C * 2 / (L + 2)) cores).
 
-Run:  python benchmarks/bench_batch.py [duration_s=600] [lines=dynamic|quasi-static] [runs=8]
-      python benchmarks/bench_batch.py semi [runs=8]
+Run:  python benchmarks/bench_batch.py [duration_s=600] [lines=dynamic|quasi-static] [runs=8] [--repeat K]
+      python benchmarks/bench_batch.py semi [runs=8] [--repeat K]
+
+``--repeat K`` runs the two batches K times, alternated (1, 2, 1, 2, ...), and also prints the
+efficiency of the best time of each: a shared machine's other users only ever add time, and
+on this one the same three-hour run took 7.2 to 10.5 s within half an hour.
 
 ``semi``: the semi FOWT study's own runs instead (``examples/semi_fowt.yaml``: three-hour
 quasi-static runs in the rated sea, the first ``runs`` seeds of the base case; no variants,
@@ -90,13 +94,19 @@ def semi_case(runs: int) -> dict:
 
 
 def main() -> None:
-    semi = len(sys.argv) > 1 and sys.argv[1] == "semi"
+    argv = list(sys.argv[1:])
+    repeat = 1
+    if "--repeat" in argv:  # batches alternated 1, 2, 1, 2, ...; the best of each reported too
+        i = argv.index("--repeat")
+        repeat = int(argv[i + 1])
+        del argv[i:i + 2]
+    semi = len(argv) > 0 and argv[0] == "semi"
     if semi:
-        runs = int(sys.argv[2]) if len(sys.argv) > 2 else 8
+        runs = int(argv[1]) if len(argv) > 1 else 8
     else:
-        duration = float(sys.argv[1]) if len(sys.argv) > 1 else 600.0
-        lines = sys.argv[2] if len(sys.argv) > 2 else "dynamic"
-        runs = int(sys.argv[3]) if len(sys.argv) > 3 else 8
+        duration = float(argv[0]) if len(argv) > 0 else 600.0
+        lines = argv[1] if len(argv) > 1 else "dynamic"
+        runs = int(argv[2]) if len(argv) > 2 else 8
     from moorsim.analysis.frequency_database import case_database
     from moorsim.jobs.run import run_case
     from moorsim.case.validation import case_from_dict
@@ -107,22 +117,30 @@ def main() -> None:
     what = (f"{runs} three-hour quasi-static semi runs" if semi else
             f"{runs} runs of {duration:g} s, {lines} lines, dt 0.2 s")
     print(f"{what}; {os.cpu_count()} cores; results in {root}")
-    times: dict[int, tuple[float, float]] = {}
-    for n in (1, 2):
-        out = root / f"w{n}"
-        load0 = os.getloadavg()
-        t0 = time.perf_counter()
-        summary = run_case(case, out, workers=n)
-        wall = time.perf_counter() - t0
-        load1 = os.getloadavg()
-        assert summary["tasks"]["failed"] == 0, summary["tasks"]
-        phase = _task_phase(out / "moorsim.log")
-        times[n] = (wall, phase)
-        print(f"workers {n}: run_case {wall:8.1f} s, task phase {phase:8.1f} s; load average before "
-              f"{load0[0]:.1f} / {load0[1]:.1f}, after {load1[0]:.1f} / {load1[1]:.1f} (1 / 5 min)", flush=True)
-    (w1, p1), (w2, p2) = times[1], times[2]
-    print(f"efficiency per worker, 2 workers: whole run_case {w1 / (2 * w2):.2f}, task phase {p1 / (2 * p2):.2f} "
-          "(goal >= 0.8)")
+    times: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
+    for k in range(repeat):
+        for n in (1, 2):
+            out = root / f"w{n}_{k}"
+            load0 = os.getloadavg()
+            t0 = time.perf_counter()
+            summary = run_case(case, out, workers=n)
+            wall = time.perf_counter() - t0
+            load1 = os.getloadavg()
+            assert summary["tasks"]["failed"] == 0, summary["tasks"]
+            phase = _task_phase(out / "moorsim.log")
+            times[n].append((wall, phase))
+            print(f"workers {n}: run_case {wall:8.1f} s, task phase {phase:8.1f} s; load average before "
+                  f"{load0[0]:.1f} / {load0[1]:.1f}, after {load1[0]:.1f} / {load1[1]:.1f} (1 / 5 min)", flush=True)
+            shutil.rmtree(out, ignore_errors=True)
+        (w1, p1), (w2, p2) = times[1][-1], times[2][-1]
+        print(f"efficiency per worker, 2 workers: whole run_case {w1 / (2 * w2):.2f}, task phase {p1 / (2 * p2):.2f} "
+              "(goal >= 0.8)", flush=True)
+    if repeat > 1:
+        # other users of a shared machine only ever add time: the best of each is the least disturbed
+        w1, p1 = min(w for w, _ in times[1]), min(p for _, p in times[1])
+        w2, p2 = min(w for w, _ in times[2]), min(p for _, p in times[2])
+        print(f"best of {repeat}: whole run_case {w1:.1f} s -> {w2:.1f} s, efficiency {w1 / (2 * w2):.2f}; "
+              f"task phase {p1:.1f} s -> {p2:.1f} s, efficiency {p1 / (2 * p2):.2f} (goal >= 0.8)")
     shutil.rmtree(root, ignore_errors=True)
 
 

@@ -15,7 +15,7 @@ import time
 import dask
 import pytest
 
-from moorsim.batch.cluster import DaskExecutor, TaskSpec, _needing
+from moorsim.batch.cluster import DaskExecutor, TaskSpec
 
 
 def _database() -> bytes:
@@ -33,14 +33,6 @@ class _Quiet:
 
     def done(self, outcome) -> None:
         pass
-
-
-def test_needing_follows_dependencies_through_other_tasks():
-    tasks = [TaskSpec("database:a", _database, kind="database"), TaskSpec("statics:base", _database),
-             TaskSpec("run:1", _run, (1,), deps={"db": "database:a"}),
-             TaskSpec("after:1", _run, (2,), deps={"db": "run:1"}),
-             TaskSpec("other", _run, (3,), deps={"db": "statics:base"})]
-    assert _needing(tasks, {"database:a"}) == {"run:1", "after:1"}
 
 
 @pytest.mark.slow
@@ -134,3 +126,33 @@ def test_statics_wait_for_the_runs_unless_a_database_is_being_computed():
         out = DaskExecutor(client, "test").run(tasks, _Quiet())
     assert all(o.ok for o in out.values())
     assert out["statics:base"].value[1] - t0 < 4.0 <= out["run:dyn"].value[1] - t0
+
+
+def _sleep_for(name: str, seconds: float, db: bytes) -> tuple[str, float]:
+    t = time.time()
+    time.sleep(seconds)
+    return name, t
+
+
+def test_two_workers_start_the_tasks_longest_first_as_they_free():
+    """Each task starts when a worker frees, the costliest ready one first (list scheduling).
+
+    Submitted all at once, Dask placed the tasks with inputs on a worker as they arrived and
+    the FPSO's frequency domain waited behind a 65 s run while the other worker ran the
+    statics and the quasi-static runs.
+    """
+    from distributed import Client, LocalCluster
+
+    cost = {"a": 1.6, "b": 0.5, "c": 0.4, "d": 0.3, "e": 0.2}
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        tasks = [TaskSpec("database:a", _database, kind="database", weight=2000.0)]
+        # plan order is the reverse of the cost order
+        tasks += [TaskSpec(f"run:{k}", _sleep_for, (k, cost[k]), deps={"db": "database:a"}, kind="run",
+                           weight=1e5 * cost[k]) for k in "edcba"]
+        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
+    starts = {k: out[f"run:{k}"].value[1] for k in cost}
+    assert sorted(cost, key=starts.get) == list("abcde")
+    # b, c, d, e all run on the second worker while a runs: none waits for a
+    assert starts["e"] < starts["a"] + cost["a"]

@@ -22,6 +22,7 @@ import heapq
 import logging
 import os
 import threading
+import time
 import uuid
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -121,13 +122,35 @@ class DaskExecutor:
     def workers(self) -> int:
         return max(1, len(self.client.scheduler_info(n_workers=-1).get("workers", {})))
 
+    def slots(self) -> int:
+        """Tasks the cluster can run at once: its worker threads (at least 1)."""
+        workers = self.client.scheduler_info(n_workers=-1).get("workers", {})
+        return max(1, sum(int(w.get("nthreads", 1)) for w in workers.values()))
+
     def run(self, tasks: list[TaskSpec], monitor: Monitor) -> dict[str, Outcome]:
-        from distributed import as_completed
+        """Run ``tasks``, longest first, one per free worker thread.
+
+        Dask decides the worker of a task with inputs when the task arrives, by estimates of
+        the workers' queues that know nothing of moorsim's task costs (every task is the same
+        function), and gives a task without inputs to whichever worker frees first. Submitted
+        all at once, the FPSO's 14 s frequency domain queued behind a 65 s run while the other
+        worker took the 3 s statics. So the executor keeps no more tasks on the cluster than it
+        has threads and, each time one finishes, submits the costliest task whose inputs are
+        done (:func:`by_priority`): longest-processing-time-first list scheduling, within
+        4/3 of the best order (Graham 1969). A worker that joins or dies changes the count.
+        """
+        from distributed import wait
 
         batch = uuid.uuid4().hex[:10]  # keys unique on a cluster shared by several users and batches
         futures: dict[str, Any] = {}
         by_future: dict[str, str] = {}
+        out: dict[str, Outcome] = {}
         self.client.subscribe_topic(TOPIC, lambda ev: monitor.event(ev[1] if isinstance(ev, tuple) else ev))
+        order = by_priority(tasks)
+        pending = {t.key for t in order}
+        running: set = set()
+        shared = [t.key for t in tasks if t.kind == "database"]
+        start = time.monotonic()
 
         def submit(t: TaskSpec) -> None:
             kwargs = dict(t.kwargs)
@@ -136,41 +159,64 @@ class DaskExecutor:
                                      pure=False, priority=_priority(t))
             futures[t.key] = fut
             by_future[fut.key] = t.key
+            pending.discard(t.key)
+            running.add(fut)
+
+        def hold_back() -> float:
+            """Seconds the tasks that need no database wait for one being read (0: none).
+
+            Taken now, a free worker would run the statics while the database loads from the
+            cache (0.4 s), and the longest runs would start after them (the FPSO: a 56 s run
+            3.7 s late, on the critical path); a database being computed (a BEM, minutes)
+            lets them use the wait.
+            """
+            if not any(k in futures and k not in out for k in shared):
+                return 0.0
+            return max(0.0, QUICK_DATABASE_S - (time.monotonic() - start))
+
+        def fill() -> None:
+            free = self.slots() - len(running)
+            wait_db = hold_back() > 0.0
+            for t in order:
+                if free <= 0:
+                    break
+                if t.key not in pending or any(dep not in out for dep in t.deps.values()):
+                    continue
+                if wait_db and t.kind != "database":
+                    continue
+                submit(t)
+                free -= 1
 
         try:
-            # The tasks that need a database are submitted once it is on every worker: Dask
-            # places a task where its inputs are, so with the database on the one worker that
-            # made it every run would queue there and reach the others only by work stealing
-            # (8 semi runs on 2 workers: the last one idled about 2 s for it).
-            later = _needing(tasks, {t.key for t in tasks if t.kind == "database"})
-            first = [t for t in tasks if t.key not in later]
-            if not later:
-                for t in by_priority(first):
-                    submit(t)
-            else:
-                for t in by_priority([t for t in first if t.kind == "database"]):
-                    submit(t)
-                shared = [futures[t.key] for t in tasks if t.kind == "database"]
-                first = [t for t in first if t.kind != "database"]
-                # The statics need no database. Were they submitted now they would take the free
-                # workers while a database loaded from the cache (0.4 s), and the longest runs
-                # would start after them (the FPSO: a 56 s run 3.7 s late, on the critical path).
-                # Only while a database is being computed (a BEM, minutes) do they use the wait.
-                if not _done_within(shared, QUICK_DATABASE_S):
-                    for t in by_priority(first):
-                        submit(t)
-                    first = []
-                self._spread(shared)
-                for t in by_priority(first + [t for t in tasks if t.key in later]):
-                    submit(t)
-            out: dict[str, Outcome] = {}
-            for fut, res in as_completed(list(futures.values()), with_results=True, raise_errors=False):
-                key = by_future[fut.key]
-                if not isinstance(res, Outcome):  # the cluster lost it (KilledWorker, cancelled)
-                    res = Outcome(key, False, None, error=f"{type(res).__name__}: {res} (the worker running it "
-                                                           "died each time it was tried)")
-                out[key] = res
-                monitor.done(res)
+            while pending or running:
+                fill()
+                if not running:  # nothing can start (a cycle, which Plan refuses): record what is left
+                    for key in list(pending):
+                        out[key] = Outcome(key, False, None, error="never became ready to run")
+                        monitor.done(out[key])
+                    break
+                timeout = hold_back() or None
+                try:
+                    finished = wait(list(running), timeout=timeout, return_when="FIRST_COMPLETED").done
+                except TimeoutError:  # the database took longer: the other tasks go ahead
+                    continue
+                for fut in finished:
+                    running.discard(fut)
+                    key = by_future[fut.key]
+                    try:
+                        res = fut.result() if fut.status == "finished" else fut.exception()
+                    except BaseException as exc:  # cancelled: exception() raises too
+                        res = exc
+                    if not isinstance(res, Outcome):  # the cluster lost it (KilledWorker, cancelled)
+                        res = Outcome(key, False, None, error=f"{type(res).__name__}: {res} (the worker running "
+                                                               "it died each time it was tried)")
+                    out[key] = res
+                    monitor.done(res)
+                    if key in shared and res.ok:
+                        # on every worker before the tasks that need it are placed: Dask puts a task
+                        # where its inputs are, so every run would queue on the worker that made it
+                        # (8 semi runs on 2 workers: the last one idled about 2 s for work stealing)
+                        self._spread([fut])
             return out
         finally:
             try:
@@ -191,17 +237,6 @@ class DaskExecutor:
 
 #: a database that is ready within this many seconds (s) was read from the cache, not computed
 QUICK_DATABASE_S = 3.0
-
-
-def _done_within(futures: list, timeout: float) -> bool:
-    """Whether every future finished (well or not) within ``timeout`` seconds."""
-    from distributed import wait
-
-    try:
-        wait(futures, timeout=timeout)
-    except TimeoutError:  # the builtin, which distributed.wait raises
-        return False
-    return True
 
 
 def _priority(t: TaskSpec) -> int:
@@ -241,15 +276,6 @@ def by_priority(tasks: list[TaskSpec]) -> list[TaskSpec]:
     if len(out) != len(tasks):  # a cycle cannot be planned (Plan.add refuses it); keep the rest in order
         seen = {t.key for t in out}
         out.extend(t for t in tasks if t.key not in seen)
-    return out
-
-
-def _needing(tasks: list[TaskSpec], keys: set[str]) -> set[str]:
-    """The tasks that need one of ``keys``, directly or through another task (tasks in order)."""
-    out: set[str] = set()
-    for t in tasks:
-        if any(dep in keys or dep in out for dep in t.deps.values()):
-            out.add(t.key)
     return out
 
 
