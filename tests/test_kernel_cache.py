@@ -62,3 +62,35 @@ def test_import_sets_numbas_folder(tmp_path):
     same, name = out.split()
     assert same == "True" and name.startswith(PREFIX)
     assert (tmp_path / "moorsim" / name).is_dir()
+
+
+def test_folders_of_other_sources_unused_for_a_month_are_deleted(tmp_path):
+    from moorsim.kernel_cache import STALE_AFTER_S, prune
+
+    now = 2.0e9
+    keep, fresh, stale, other = (tmp_path / f"{PREFIX}{k}" for k in ("keep", "fresh", "stale", "x"))
+    for d in (keep, fresh, stale):
+        d.mkdir()
+        (d / "f.nbi").write_bytes(b"x")
+    other = tmp_path / "hydro"  # not a kernel folder: never touched
+    other.mkdir()
+    for d, age in ((keep, 2 * STALE_AFTER_S), (fresh, STALE_AFTER_S - 60.0), (stale, STALE_AFTER_S + 60.0),
+                   (other, 10 * STALE_AFTER_S)):
+        os.utime(d, (now - age, now - age))
+    gone = prune(tmp_path, keep, now=now)
+    assert gone == [stale]
+    assert keep.is_dir() and fresh.is_dir() and other.is_dir() and not stale.exists()
+
+
+def test_import_marks_its_folder_used_and_prunes_stale_ones(tmp_path):
+    stale = tmp_path / "moorsim" / f"{PREFIX}0000000000000000"
+    stale.mkdir(parents=True)
+    os.utime(stale, (1.0e9, 1.0e9))  # 2001
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    env.pop("NUMBA_CACHE_DIR", None)
+    out = subprocess.run([sys.executable, "-c", "import moorsim, os; print(os.environ['NUMBA_CACHE_DIR'])"],
+                         env=env, capture_output=True, text=True, check=True).stdout.strip()
+    assert not stale.exists()
+    import time
+
+    assert time.time() - Path(out).stat().st_mtime < 600.0

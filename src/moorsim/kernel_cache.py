@@ -11,18 +11,24 @@ keyed by a hash of the whole package's source: any change to any module starts a
 The folder is ``<base>/moorsim-numba-<hash>``, ``<base>`` being ``NUMBA_CACHE_DIR`` if the user
 set it, else ``$XDG_CACHE_HOME/moorsim`` (``~/.cache/moorsim``). It is set as numba's
 ``NUMBA_CACHE_DIR`` for this process and the processes it starts (Dask workers share it), so
-numba functions of the user's own that are cached after ``import moorsim`` go there too. Folders
-of older sources are left in place (delete them freely). Where no folder can be made, numba's
-default (``__pycache__`` beside the sources) is left alone.
+numba functions of the user's own that are cached after ``import moorsim`` go there too. Each
+import marks its folder as used (its modification time); the folders of other sources unused
+for :data:`STALE_AFTER_S` are deleted then (a few megabytes each, one per upgrade or edit of
+an editable install; one still in use elsewhere would only be compiled again). Where no
+folder can be made, numba's default (``__pycache__`` beside the sources) is left alone.
 """
 from __future__ import annotations
 
 import hashlib
 import os
+import shutil
 import sys
+import time
 from pathlib import Path
 
 PREFIX = "moorsim-numba-"
+#: a cache folder of another version of the source unused for this long is deleted (s): 30 days
+STALE_AFTER_S = 30 * 86400.0
 
 
 def source_digest(root: Path) -> str:
@@ -63,4 +69,26 @@ def configure() -> Path | None:
     os.environ["NUMBA_CACHE_DIR"] = str(folder)
     if "numba" in sys.modules:  # numba read its configuration at import: tell it directly
         sys.modules["numba"].config.CACHE_DIR = str(folder)
+    try:
+        os.utime(folder)  # in use: see prune
+        prune(folder.parent, folder)
+    except OSError:  # a read-only or shared base: leave it as it is
+        pass
     return folder
+
+
+def prune(base: Path, keep: Path, now: float | None = None) -> list[Path]:
+    """Delete the ``moorsim-numba-*`` folders under ``base`` other than ``keep`` whose
+    modification time is more than :data:`STALE_AFTER_S` before ``now`` (s since the epoch;
+    default: now); returns them. Nothing else under ``base`` is touched."""
+    now = time.time() if now is None else now
+    gone = []
+    for d in base.glob(f"{PREFIX}*"):
+        try:
+            if d == keep or not d.is_dir() or now - d.stat().st_mtime <= STALE_AFTER_S:
+                continue
+        except OSError:
+            continue
+        shutil.rmtree(d, ignore_errors=True)
+        gone.append(d)
+    return gone
