@@ -103,14 +103,15 @@ def _statics(name: str) -> tuple[str, float]:
 
 
 def test_statics_wait_for_the_runs_unless_a_database_is_being_computed():
-    """A cached database: the long run starts before the statics (which no task needs). A database
-    that takes longer than QUICK_DATABASE_S: the statics run on the other worker meanwhile."""
+    """Two workers. A cached database: the long run starts before the statics (which no task
+    needs), though a worker is free while the database loads. A database that takes longer than
+    QUICK_DATABASE_S: the statics run on the other worker meanwhile."""
     from distributed import Client, LocalCluster
 
     from moorsim.batch.cluster import QUICK_DATABASE_S
 
     assert QUICK_DATABASE_S < 4.0
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
                  TaskSpec("database:a", _database, kind="database", weight=2000.0),

@@ -146,8 +146,16 @@ class DaskExecutor:
         by_future: dict[str, str] = {}
         out: dict[str, Outcome] = {}
         self.client.subscribe_topic(TOPIC, lambda ev: monitor.event(ev[1] if isinstance(ev, tuple) else ev))
-        order = by_priority(tasks)
-        pending = {t.key for t in order}
+        rank = {t.key: i for i, t in enumerate(by_priority(tasks))}  # the dispatch order
+        spec = {t.key: t for t in tasks}
+        waiting = {t.key: len(set(t.deps.values())) for t in tasks}
+        users: dict[str, list[str]] = {}
+        for t in tasks:
+            for d in set(t.deps.values()):
+                users.setdefault(d, []).append(t.key)
+        ready = [(rank[k], k) for k, n in waiting.items() if n == 0]  # inputs done, by rank
+        heapq.heapify(ready)
+        pending = set(spec)
         running: set = set()
         shared = [t.key for t in tasks if t.kind == "database"]
         start = time.monotonic()
@@ -170,22 +178,24 @@ class DaskExecutor:
             3.7 s late, on the critical path); a database being computed (a BEM, minutes)
             lets them use the wait.
             """
-            if not any(k in futures and k not in out for k in shared):
+            if all(k in out for k in shared):  # none, or all read
                 return 0.0
             return max(0.0, QUICK_DATABASE_S - (time.monotonic() - start))
 
         def fill() -> None:
             free = self.slots() - len(running)
             wait_db = hold_back() > 0.0
-            for t in order:
-                if free <= 0:
+            while free > 0 and ready:
+                if wait_db and spec[ready[0][1]].kind != "database":  # databases rank first
                     break
-                if t.key not in pending or any(dep not in out for dep in t.deps.values()):
-                    continue
-                if wait_db and t.kind != "database":
-                    continue
-                submit(t)
+                submit(spec[heapq.heappop(ready)[1]])
                 free -= 1
+
+        def finished_task(key: str) -> None:
+            for u in users.get(key, ()):
+                waiting[u] -= 1
+                if waiting[u] == 0:
+                    heapq.heappush(ready, (rank[u], u))
 
         try:
             while pending or running:
@@ -212,6 +222,7 @@ class DaskExecutor:
                                                                "it died each time it was tried)")
                     out[key] = res
                     monitor.done(res)
+                    finished_task(key)
                     if key in shared and res.ok:
                         # on every worker before the tasks that need it are placed: Dask puts a task
                         # where its inputs are, so every run would queue on the worker that made it
@@ -245,14 +256,12 @@ def _priority(t: TaskSpec) -> int:
 
 
 def by_priority(tasks: list[TaskSpec]) -> list[TaskSpec]:
-    """``tasks`` in submission order: highest :func:`_priority` first, each after the tasks it needs.
+    """``tasks`` in dispatch order: highest :func:`_priority` first, each after the tasks it needs.
 
-    The order matters, not only the priorities: the scheduler gives a task to an idle worker
-    as soon as the task arrives, before it has seen the tasks submitted after it. Submitted in
-    plan order, the FPSO's frequency domain and a 6 s quasi-static run took the two workers
-    while its two 50-66 s dynamic runs waited (the longest tasks first keeps the last worker's
-    tail short). Kahn's topological sort with a heap; ties keep the plan order. Dependencies
-    on tasks outside ``tasks`` (submitted before) are taken as met.
+    The longest tasks first keeps the last worker's tail short (in plan order, the FPSO's
+    frequency domain and a 6 s quasi-static run took the two workers while its two 50-66 s
+    dynamic runs waited). Kahn's topological sort with a heap; ties keep the plan order.
+    Dependencies on tasks outside ``tasks`` are taken as met.
     """
     keys = {t.key for t in tasks}
     waiting = {t.key: sum(1 for d in set(t.deps.values()) if d in keys) for t in tasks}
