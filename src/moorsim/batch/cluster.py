@@ -136,8 +136,9 @@ class DaskExecutor:
         all at once, the FPSO's 14 s frequency domain queued behind a 65 s run while the other
         worker took the 3 s statics. So the executor keeps no more tasks on the cluster than it
         has threads and, each time one finishes, submits the costliest task whose inputs are
-        done (:func:`by_priority`): longest-processing-time-first list scheduling, within
-        4/3 of the best order (Graham 1969). A worker that joins or dies changes the count.
+        done (:func:`by_priority`): longest-processing-time-first list scheduling, whose
+        makespan for independent tasks is within 4/3 of the best (Graham 1969). A worker that
+        joins or dies changes the count.
         """
         from distributed import wait
 
@@ -215,7 +216,9 @@ class DaskExecutor:
                     key = by_future[fut.key]
                     try:
                         res = fut.result() if fut.status == "finished" else fut.exception()
-                    except BaseException as exc:  # cancelled: exception() raises too
+                    except (KeyboardInterrupt, SystemExit):
+                        raise
+                    except BaseException as exc:  # cancelled (a BaseException): exception() raises it
                         res = exc
                     if not isinstance(res, Outcome):  # the cluster lost it (KilledWorker, cancelled)
                         res = Outcome(key, False, None, error=f"{type(res).__name__}: {res} (the worker running "
