@@ -13,7 +13,7 @@ set it, else ``$XDG_CACHE_HOME/moorsim`` (``~/.cache/moorsim``). It is set as nu
 ``NUMBA_CACHE_DIR`` for this process and the processes it starts (Dask workers share it), so
 numba functions of the user's own that are cached after ``import moorsim`` go there too. Each
 import marks its folder as used (its modification time); the folders of other sources unused
-for :data:`STALE_AFTER_S` are deleted then (a few megabytes each, one per upgrade or edit of
+for :data:`STALE_AFTER_S` are deleted then (up to 60 MB each, one per upgrade or edit of
 an editable install; one still in use elsewhere would only be compiled again). Where no
 folder can be made, numba's default (``__pycache__`` beside the sources) is left alone.
 """
