@@ -146,7 +146,7 @@ def _tension_jump(l0, ea, tab_start, tab_strain, tab_tension, ra, rb, tref) -> f
     ``DTENSION_FRACTION * max(T_a, tref)``."""
     # The tensions are written out here, the table called only inside its branch: a helper
     # taking the five arrays, even inlined, reference-counted them twice per segment, which made
-    # this loop 12x slower (7 us against 0.5 us for 60 segments, measured in a numba loop) and
+    # this loop 12x slower (7 us against 0.6 us for 60 segments, measured in a numba loop) and
     # about a tenth of an FPSO line step.
     jmax = 0.0
     for s in range(l0.shape[0]):
