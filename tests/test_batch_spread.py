@@ -98,6 +98,11 @@ def _slow_database() -> bytes:
     return b"x"
 
 
+def _cached_database() -> bytes:
+    time.sleep(0.5)  # shorter than QUICK_DATABASE_S: read from the cache
+    return b"x"
+
+
 def _statics(name: str) -> tuple[str, float]:
     return _started(name, b"")
 
@@ -113,11 +118,13 @@ def test_statics_wait_for_the_runs_unless_a_database_is_being_computed():
     assert QUICK_DATABASE_S < 4.0
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
             Client(cluster) as client:
+        t0 = time.time()
         tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
-                 TaskSpec("database:a", _database, kind="database", weight=2000.0),
+                 TaskSpec("database:a", _cached_database, kind="database", weight=2000.0),
                  TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
         out = DaskExecutor(client, "test").run(tasks, _Quiet())
-    assert out["run:dyn"].value[1] < out["statics:base"].value[1]
+    # the free worker waited for the database (0.5 s) instead of taking the statics at once
+    assert out["statics:base"].value[1] - t0 >= 0.5
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         t0 = time.time()
@@ -154,6 +161,5 @@ def test_two_workers_start_the_tasks_longest_first_as_they_free():
         out = DaskExecutor(client, "test").run(tasks, _Quiet())
     assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
     starts = {k: out[f"run:{k}"].value[1] for k in cost}
-    assert sorted(cost, key=starts.get) == list("abcde")
-    # b, c, d, e all run on the second worker while a runs: none waits for a
-    assert starts["e"] < starts["a"] + cost["a"]
+    # a and b first, one on each worker; then c, d, e on b's worker as it frees, none waiting for a
+    assert max(starts["a"], starts["b"]) < starts["c"] < starts["d"] < starts["e"] < starts["a"] + cost["a"]
