@@ -237,3 +237,22 @@ def test_a_database_from_the_bem_cache_has_the_fingerprint_of_the_fresh_one(tmp_
         return h.hexdigest()
 
     assert digest(fresh) == digest(cached)
+
+
+def _count_ok(**deps) -> int:
+    return sum(1 for o in deps.values() if o.ok)
+
+
+def test_raw_deps_gives_a_task_its_inputs_outcomes_failed_ones_included(tmp_path):
+    """A sea state's figures draw what its runs have left: a failed run does not fail the task."""
+    good, bad = Outcome("run:a", True, {"file": "a.nc"}), Outcome("run:b", False, None, error="diverged")
+    assert not call("plain", _count_ok, (), {"a": good, "b": bad}).ok  # needs run:b, which failed
+    raw = call("figures", _count_ok, (), {"a": good, "b": bad}, raw_deps=True)
+    assert raw.ok and raw.value == 1
+    mon = Monitor(tmp_path / "moorsim.log", quiet=True)
+    tasks = [TaskSpec("run:b", _boom, (1,)), TaskSpec("run:a", _ok, (1,)),
+             TaskSpec("figures", _count_ok, deps={"a": "run:a", "b": "run:b"}, raw_deps=True)]
+    mon.start(tasks, "in process")
+    out = SerialExecutor().run(tasks, mon)
+    mon.close()
+    assert out["figures"].ok and out["figures"].value == 1 and not out["run:b"].ok

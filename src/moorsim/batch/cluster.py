@@ -58,6 +58,9 @@ class TaskSpec:
         ``statics``, ``database``, ``frequency``, ``run``, ``decay``.
     weight : float
         Expected cost, relative (the ETA and the scheduling order use it).
+    raw_deps : bool
+        Give the task its dependencies' outcomes as they are, failed ones included, instead of
+        their values (:func:`~moorsim.batch.outcome.call`).
     """
 
     key: str
@@ -68,6 +71,7 @@ class TaskSpec:
     label: str = ""
     kind: str = ""
     weight: float = 1.0
+    raw_deps: bool = False
 
 
 class Monitor(Protocol):  # what the executors report to (moorsim.batch.monitor.Monitor)
@@ -103,7 +107,7 @@ class SerialExecutor:
             for t in tasks:
                 kwargs = dict(t.kwargs)
                 kwargs.update({name: out[dep] for name, dep in t.deps.items()})
-                res = call(t.key, t.fn, t.args, kwargs)
+                res = call(t.key, t.fn, t.args, kwargs, t.raw_deps)
                 out[t.key] = res
                 monitor.done(res)
         finally:
@@ -164,8 +168,8 @@ class DaskExecutor:
         def submit(t: TaskSpec) -> None:
             kwargs = dict(t.kwargs)
             kwargs.update({name: futures[dep] for name, dep in t.deps.items()})
-            fut = self.client.submit(call, t.key, t.fn, t.args, kwargs, key=f"moorsim-{batch}-{t.key}",
-                                     pure=False, priority=_priority(t))
+            fut = self.client.submit(call, t.key, t.fn, t.args, kwargs, t.raw_deps,
+                                     key=f"moorsim-{batch}-{t.key}", pure=False, priority=_priority(t))
             futures[t.key] = fut
             by_future[fut.key] = t.key
             pending.discard(t.key)

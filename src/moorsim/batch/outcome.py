@@ -203,10 +203,12 @@ def _single_thread() -> None:
         pass
 
 
-def call(key: str, fn: Callable[..., Any], args: tuple, kwargs: dict) -> Outcome:
+def call(key: str, fn: Callable[..., Any], args: tuple, kwargs: dict, raw_deps: bool = False) -> Outcome:
     """Run ``fn(*args, **kwargs)`` as task ``key``; outcomes among the arguments are unwrapped.
 
-    Never raises for the task's own error: the outcome says what failed.
+    Never raises for the task's own error: the outcome says what failed. A task given a
+    failed outcome fails at once, naming it; with ``raw_deps`` it receives the outcomes as they
+    are instead, failed ones included (a task that draws what its inputs have left).
     """
     t0 = time.perf_counter()
     records: list[dict] = []
@@ -222,11 +224,12 @@ def call(key: str, fn: Callable[..., Any], args: tuple, kwargs: dict) -> Outcome
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            failed = [a for a in list(args) + list(kwargs.values()) if isinstance(a, Outcome) and not a.ok]
-            if failed:
-                raise _DependencyFailed(f"needs {failed[0].key}, which failed: {failed[0].error}")
-            args = tuple(a.value if isinstance(a, Outcome) else a for a in args)
-            kwargs = {k: (v.value if isinstance(v, Outcome) else v) for k, v in kwargs.items()}
+            if not raw_deps:
+                failed = [a for a in list(args) + list(kwargs.values()) if isinstance(a, Outcome) and not a.ok]
+                if failed:
+                    raise _DependencyFailed(f"needs {failed[0].key}, which failed: {failed[0].error}")
+                args = tuple(a.value if isinstance(a, Outcome) else a for a in args)
+                kwargs = {k: (v.value if isinstance(v, Outcome) else v) for k, v in kwargs.items()}
             emit({"kind": "start", "key": key, "process": here()})
             out = Outcome(key, True, fn(*args, **kwargs))
         except Exception as exc:  # recorded, not raised: the batch goes on

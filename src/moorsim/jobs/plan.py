@@ -111,7 +111,8 @@ def weight(kind: str, steps: float = 0.0, dynamic: bool = False, n_lines: int = 
         return max(1.0, steps) * (1.0 + (3.0 * n_lines if dynamic else 0.1 * n_lines))
     if kind == "frequency":
         return FREQUENCY_SEA_STATE * max(1.0, steps) + (FREQUENCY_FIGURES if figures else 0.0)
-    return {"statics": 200.0, "database": 2000.0}.get(kind, 100.0)
+    # figures of a sea state: about 2 s (a time series and a box plot), below every run
+    return {"statics": 200.0, "database": 2000.0, "figures": 4.0e4}.get(kind, 100.0)
 
 
 def outcome_value(outcomes: dict[str, Any], key: str) -> Any:

@@ -35,8 +35,8 @@ from moorsim.case.schema import Case
 from moorsim.case.sea_state import SeaState
 from moorsim.case.time_domain_section import Condition, DecaySpec, TimeDomainConfig
 
-__all__ = ["DecayTask", "RunTask", "database_task", "decay_task", "frequency_task", "statics_task",
-           "time_domain_run_task"]
+__all__ = ["DecayTask", "RunTask", "database_task", "decay_task", "frequency_task", "sea_figures_task",
+           "statics_task", "time_domain_run_task"]
 
 LOG = logging.getLogger("moorsim.jobs")
 
@@ -216,3 +216,21 @@ def decay_task(task: DecayTask, db: xr.Dataset) -> dict:
 
     floater = _floater(task.floater_key, db, task.config, task.case.hydro)
     return run_decay(task.case, task.config, floater, db, task.spec, hook=_Progress(task.key))
+
+
+# ------------------------------------------------------------------ figures of a sea state
+def sea_figures_task(case_name: str, folder: str, discard: float, sea: str, allowable: float | None,
+                     **deps: Any) -> dict:
+    """The figures of a sea state from its runs' and decays' outcomes (``run_NNNNN``,
+    ``decay_NNNNN``, in order; failed ones are left out), as ``{"figures": [...]}``, or with
+    ``figures_error`` if drawing failed: the runs are on disk, the task does not fail for it."""
+    from moorsim.jobs.sea_figures import draw_sea_figures
+
+    def ok(prefix: str) -> list[dict]:
+        return [o.value for k, o in sorted(deps.items()) if k.startswith(prefix) and o.ok]
+
+    try:
+        return {"figures": draw_sea_figures(case_name, ok("run_"), ok("decay_"), Path(folder), discard, sea,
+                                            allowable)}
+    except Exception as exc:  # figures are a view of the runs on disk: say what failed, keep the rest
+        return {"figures": [], "figures_error": f"{type(exc).__name__}: {exc}"}

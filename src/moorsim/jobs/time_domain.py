@@ -65,6 +65,7 @@ class SeaPlan:
     runs: list[tuple[str, str]] = field(default_factory=list)  # (task key, run label)
     decay: list[tuple[str, Any]] = field(default_factory=list)  # (task key, DecaySpec)
     matrix: Any = None  # moorsim.batch.matrix.MatrixCase of a load case
+    figures: str = ""  # the task drawing its figures ("" if none)
 
 
 @dataclass
@@ -108,7 +109,8 @@ def plan_time_domain(case: Case, out: Path, plan: Any) -> TimeDomainPlan:
 def _plan_one_case(case: Case, out: Path, plan: Any, label: str | None) -> CasePlan:
     from moorsim.batch.cluster import TaskSpec
     from moorsim.jobs.plan import weight
-    from moorsim.jobs.tasks import DecayTask, RunTask, decay_task, floater_key, time_domain_run_task
+    from moorsim.jobs.tasks import (DecayTask, RunTask, decay_task, floater_key, sea_figures_task,
+                                    time_domain_run_task)
 
     cfg = case.analyses.time_domain
     if cfg is None:
@@ -178,6 +180,15 @@ def _plan_one_case(case: Case, out: Path, plan: Any, label: str | None) -> CaseP
                 plan.add(TaskSpec(key, decay_task, (task,), deps={"db": db}, label=f"{tag} / decay {spec.dof}",
                                   kind="decay", weight=cost))
                 sp.decay.append((key, spec))
+        if sp.runs or sp.decay:
+            # its figures as a task: drawn on a worker once these runs are done, beside the others
+            deps = {f"run_{k:05d}": key for k, (key, _) in enumerate(sp.runs)}
+            deps.update({f"decay_{k:05d}": key for k, (key, _) in enumerate(sp.decay)})
+            sp.figures = f"figures:{label or ''}/{sea.name}"
+            plan.add(TaskSpec(sp.figures, sea_figures_task,
+                              (case.name, str(sp.folder), cfg.discard, sea.name, cfg.allowable_tension), deps=deps,
+                              label=f"{tag} / {sea.name}: figures", kind="figures", weight=weight("figures"),
+                              raw_deps=True))
         cp.seas.append(sp)
     return cp
 
@@ -290,8 +301,15 @@ def _sea_entry(case: Case, sp: SeaPlan, outcomes: dict, report_lines: list[str] 
         entry["failed_runs"] = failed
     else:
         entry["status"] = "ok"
+    fo = outcomes.get(sp.figures) if sp.figures else None
+    if fo is not None and fo.ok:  # drawn on a worker as soon as the runs were done
+        entry.update(fo.value)
+        return entry
     try:
-        entry["figures"] = _figures(case, entry, sp.folder, cfg.discard, sp.name)
+        from moorsim.jobs.sea_figures import draw_sea_figures
+
+        entry["figures"] = draw_sea_figures(case.name, runs, decay, sp.folder, cfg.discard, sp.name,
+                                            cfg.allowable_tension)
     except Exception as exc:  # figures are a view of the runs on disk: say what failed, keep the rest
         entry["figures"] = []
         entry["figures_error"] = f"{type(exc).__name__}: {exc}"
@@ -324,37 +342,6 @@ def _variant_names(case: Case, selection: bool | list[str]) -> list[str]:
 
 def _dump(summary: dict, path: Path) -> None:
     path.write_text(json.dumps(summary, indent=1, default=str))
-
-
-def _figures(case: Case, res: dict, folder: Path, discard: float, sea: str) -> list[str]:
-    """Time series of the first run and tension box plots of all runs of a sea state."""
-    import xarray as xr
-
-    from moorsim.report.time_domain_figures import plot_tension_boxes, plot_time_series
-
-    from moorsim.report.decay_figures import plot_decay_records
-
-    decay_fig = plot_decay_records(res.get("decay", []), folder / "decay.png",
-                                   title=f"{case.name}: free decay (no waves, wind or current)")
-    decay_figs = [str(decay_fig)] if decay_fig is not None else []
-    runs = {}
-    several = len({r.get("lines_model") for r in res.get("runs", [])}) > 1
-    for r in res.get("runs", []):
-        if r.get("file"):
-            model = f" {r.get('lines_model')}" if several else ""
-            runs[f"{r['condition']}{model} seed {r['seed']}"] = xr.open_dataset(r["file"], engine="h5netcdf")
-    if not runs:
-        return decay_figs
-    try:
-        label, first = next(iter(runs.items()))
-        figs = [plot_time_series(first, folder / "time_series.png", title=f"{case.name} / {sea}: {label}",
-                                 discard=discard),
-                plot_tension_boxes(runs, folder / "tension_boxes.png", title=f"{case.name} / {sea}: line tension",
-                                   discard=discard, allowable=case.analyses.time_domain.allowable_tension)]
-    finally:
-        for ds in runs.values():
-            ds.close()
-    return decay_figs + [str(f) for f in figs]
 
 
 def _case_boxes_figure(cases: list[tuple[str, list[dict]]], path: Path, discard: float,
