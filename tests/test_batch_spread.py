@@ -56,20 +56,36 @@ def _started(name: str, db: bytes) -> tuple[str, float]:
     return name, t
 
 
-def test_by_priority_puts_the_costliest_first_and_each_task_after_its_needs():
-    from moorsim.batch.cluster import by_priority
+def _on_workers(n: int, tasks: list) -> dict:
+    """Run ``tasks`` on a local cluster of ``n`` single-threaded workers (threads of this process)."""
+    from distributed import Client, LocalCluster
 
-    tasks = [TaskSpec("statics:base", _database, kind="statics", weight=200.0),
-             TaskSpec("frequency:base", _run, (0,), deps={"db": "statics:base"}, kind="frequency", weight=2000.0),
-             TaskSpec("run:qs", _run, (1,), kind="run", weight=1e5),
-             TaskSpec("run:dyn", _run, (2,), kind="run", weight=2e6),
-             TaskSpec("after:dyn", _run, (3,), deps={"db": "run:dyn"}, kind="run", weight=3e6),
-             TaskSpec("database:a", _database, kind="database", weight=2000.0)]
-    order = [t.key for t in by_priority(tasks)]
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
+    return out
+
+
+def _quick(name: str, db: bytes = b"") -> tuple[str, float]:
+    return name, time.time()
+
+
+def test_one_worker_takes_the_costliest_ready_task_each_after_its_needs():
+    tasks = [TaskSpec("statics:base", _quick, ("statics",), kind="statics", weight=200.0),
+             TaskSpec("frequency:base", _quick, ("frequency",), deps={"db": "statics:base"}, kind="frequency",
+                      weight=2000.0),
+             TaskSpec("run:qs", _quick, ("run:qs",), kind="run", weight=1e5),
+             TaskSpec("run:dyn", _quick, ("run:dyn",), kind="run", weight=2e6),
+             TaskSpec("after:dyn", _quick, ("after:dyn",), deps={"db": "run:dyn"}, kind="run", weight=3e6),
+             TaskSpec("database:a", _quick, ("database:a",), kind="database", weight=2000.0)]
+    out = _on_workers(1, tasks)
+    order = [k for k in sorted(out, key=lambda k: out[k].value[1])]
     assert order == ["database:a", "run:dyn", "after:dyn", "run:qs", "statics:base", "frequency:base"]
-    # ties keep the plan's order; a need outside the list is taken as met
-    same = [TaskSpec(f"run:{i}", _run, (i,), deps={"db": "database:x"}, kind="run", weight=5.0) for i in range(5)]
-    assert [t.key for t in by_priority(same)] == [f"run:{i}" for i in range(5)]
+    # ties keep the plan's order
+    same = [TaskSpec(f"run:{i}", _quick, (f"run:{i}",), kind="run", weight=5.0) for i in range(5)]
+    out = _on_workers(1, same)
+    assert sorted(out, key=lambda k: out[k].value[1]) == [f"run:{i}" for i in range(5)]
 
 
 def test_the_longest_task_that_needs_the_database_starts_first():
@@ -78,17 +94,12 @@ def test_the_longest_task_that_needs_the_database_starts_first():
     Submitted in plan order, the idle worker took whatever arrived first (the FPSO's frequency
     domain and a quasi-static run while its dynamic runs waited).
     """
-    from distributed import Client, LocalCluster
-
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        tasks = [TaskSpec("database:a", _database, kind="database", weight=2000.0),
-                 TaskSpec("frequency:base", _started, ("frequency",), deps={"db": "database:a"}, kind="frequency",
-                          weight=2000.0),
-                 TaskSpec("run:qs", _started, ("qs",), deps={"db": "database:a"}, kind="run", weight=1e5),
-                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
-        out = DaskExecutor(client, "test").run(tasks, _Quiet())
-    assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
+    out = _on_workers(1, [TaskSpec("database:a", _database, kind="database", weight=2000.0),
+                          TaskSpec("frequency:base", _started, ("frequency",), deps={"db": "database:a"},
+                                   kind="frequency", weight=2000.0),
+                          TaskSpec("run:qs", _started, ("qs",), deps={"db": "database:a"}, kind="run", weight=1e5),
+                          TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run",
+                                   weight=2e6)])
     starts = sorted((out[k].value[1], out[k].value[0]) for k in ("frequency:base", "run:qs", "run:dyn"))
     assert [name for _, name in starts] == ["dyn", "qs", "frequency"]
 
@@ -111,28 +122,21 @@ def test_statics_wait_for_the_runs_unless_a_database_is_being_computed():
     """Two workers. A cached database: the long run starts before the statics (which no task
     needs), though a worker is free while the database loads. A database that takes longer than
     QUICK_DATABASE_S: the statics run on the other worker meanwhile."""
-    from distributed import Client, LocalCluster
-
     from moorsim.batch.cluster import QUICK_DATABASE_S
 
     assert QUICK_DATABASE_S < 4.0
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        t0 = time.time()
-        tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
-                 TaskSpec("database:a", _cached_database, kind="database", weight=2000.0),
-                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
-        out = DaskExecutor(client, "test").run(tasks, _Quiet())
+    t0 = time.time()
+    out = _on_workers(2, [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
+                          TaskSpec("database:a", _cached_database, kind="database", weight=2000.0),
+                          TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run",
+                                   weight=2e6)])
     # the free worker waited for the database (0.5 s) instead of taking the statics at once
     assert out["statics:base"].value[1] - t0 >= 0.5
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        t0 = time.time()
-        tasks = [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
-                 TaskSpec("database:a", _slow_database, kind="database", weight=2000.0),
-                 TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run", weight=2e6)]
-        out = DaskExecutor(client, "test").run(tasks, _Quiet())
-    assert all(o.ok for o in out.values())
+    t0 = time.time()
+    out = _on_workers(2, [TaskSpec("statics:base", _statics, ("statics",), kind="statics", weight=200.0),
+                          TaskSpec("database:a", _slow_database, kind="database", weight=2000.0),
+                          TaskSpec("run:dyn", _started, ("dyn",), deps={"db": "database:a"}, kind="run",
+                                   weight=2e6)])
     assert out["statics:base"].value[1] - t0 < 4.0 <= out["run:dyn"].value[1] - t0
 
 
@@ -149,17 +153,12 @@ def test_two_workers_start_the_tasks_longest_first_as_they_free():
     the FPSO's frequency domain waited behind a 65 s run while the other worker ran the
     statics and the quasi-static runs.
     """
-    from distributed import Client, LocalCluster
-
     cost = {"a": 1.6, "b": 0.5, "c": 0.4, "d": 0.3, "e": 0.2}
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
-        tasks = [TaskSpec("database:a", _database, kind="database", weight=2000.0)]
-        # plan order is the reverse of the cost order
-        tasks += [TaskSpec(f"run:{k}", _sleep_for, (k, cost[k]), deps={"db": "database:a"}, kind="run",
-                           weight=1e5 * cost[k]) for k in "edcba"]
-        out = DaskExecutor(client, "test").run(tasks, _Quiet())
-    assert all(o.ok for o in out.values()), [o.error for o in out.values() if not o.ok]
+    tasks = [TaskSpec("database:a", _database, kind="database", weight=2000.0)]
+    # plan order is the reverse of the cost order
+    tasks += [TaskSpec(f"run:{k}", _sleep_for, (k, cost[k]), deps={"db": "database:a"}, kind="run",
+                       weight=1e5 * cost[k]) for k in "edcba"]
+    out = _on_workers(2, tasks)
     starts = {k: out[f"run:{k}"].value[1] for k in cost}
     # a and b first, one on each worker; then c, d, e on b's worker as it frees, none waiting for a
     assert max(starts["a"], starts["b"]) < starts["c"] < starts["d"] < starts["e"] < starts["a"] + cost["a"]

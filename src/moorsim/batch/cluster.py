@@ -32,8 +32,7 @@ from moorsim.errors import MoorsimError
 
 from .outcome import SINGLE_THREAD_ENV, TOPIC, Outcome, call, set_local_sink
 
-__all__ = ["DaskExecutor", "Executor", "SerialExecutor", "TaskSpec", "by_priority", "default_workers", "open_executor",
-           "wait_closed"]
+__all__ = ["DaskExecutor", "Executor", "SerialExecutor", "TaskSpec", "default_workers", "open_executor", "wait_closed"]
 
 LOG = logging.getLogger("moorsim.batch")
 
@@ -55,7 +54,7 @@ class TaskSpec:
     label : str
         What the progress display and the log call it.
     kind : str
-        ``statics``, ``database``, ``frequency``, ``run``, ``decay``.
+        ``statics``, ``database``, ``frequency``, ``run``, ``decay``, ``figures``.
     weight : float
         Expected cost, relative (the ETA and the scheduling order use it).
     raw_deps : bool
@@ -140,9 +139,9 @@ class DaskExecutor:
         all at once, the FPSO's 14 s frequency domain queued behind a 65 s run while the other
         worker took the 3 s statics. So the executor keeps no more tasks on the cluster than it
         has threads and, each time one finishes, submits the costliest task whose inputs are
-        done (:func:`by_priority`): longest-processing-time-first list scheduling, whose
-        makespan for independent tasks is within 4/3 of the best (Graham 1969). A worker that
-        joins or dies changes the count.
+        done (highest :func:`_priority`, ties in plan order): longest-processing-time-first
+        list scheduling, whose makespan for independent tasks is within 4/3 of the best
+        (Graham 1969). A worker that joins or dies changes the count.
         """
         from distributed import wait
 
@@ -151,14 +150,15 @@ class DaskExecutor:
         by_future: dict[str, str] = {}
         out: dict[str, Outcome] = {}
         self.client.subscribe_topic(TOPIC, lambda ev: monitor.event(ev[1] if isinstance(ev, tuple) else ev))
-        rank = {t.key: i for i, t in enumerate(by_priority(tasks))}  # the dispatch order
+        # ready tasks (inputs done) by cost, ties in plan order
+        rank = {t.key: (-_priority(t), i) for i, t in enumerate(tasks)}
         spec = {t.key: t for t in tasks}
         waiting = {t.key: len(set(t.deps.values())) for t in tasks}
         users: dict[str, list[str]] = {}
         for t in tasks:
             for d in set(t.deps.values()):
                 users.setdefault(d, []).append(t.key)
-        ready = [(rank[k], k) for k, n in waiting.items() if n == 0]  # inputs done, by rank
+        ready = [(rank[k], k) for k, n in waiting.items() if n == 0]
         heapq.heapify(ready)
         pending = set(spec)
         running: set = set()
@@ -191,7 +191,7 @@ class DaskExecutor:
             free = self.slots() - len(running)
             wait_db = hold_back() > 0.0
             while free > 0 and ready:
-                if wait_db and spec[ready[0][1]].kind != "database":  # databases rank first
+                if wait_db and spec[ready[0][1]].kind != "database":  # databases come first
                     break
                 submit(spec[heapq.heappop(ready)[1]])
                 free -= 1
@@ -260,39 +260,6 @@ QUICK_DATABASE_S = 3.0
 def _priority(t: TaskSpec) -> int:
     """Dask priority (higher first): databases (everything waits on them), then the costliest tasks."""
     return 10**9 if t.kind == "database" else int(min(t.weight, 10**8))
-
-
-def by_priority(tasks: list[TaskSpec]) -> list[TaskSpec]:
-    """``tasks`` in dispatch order: highest :func:`_priority` first, each after the tasks it needs.
-
-    The longest tasks first keeps the last worker's tail short (in plan order, the FPSO's
-    frequency domain and a 6 s quasi-static run took the two workers while its two 50-66 s
-    dynamic runs waited). Kahn's topological sort with a heap; ties keep the plan order.
-    Dependencies on tasks outside ``tasks`` are taken as met.
-    """
-    keys = {t.key for t in tasks}
-    waiting = {t.key: sum(1 for d in set(t.deps.values()) if d in keys) for t in tasks}
-    users: dict[str, list[int]] = {}
-    for i, t in enumerate(tasks):
-        for d in set(t.deps.values()):
-            if d in keys:
-                users.setdefault(d, []).append(i)
-    ready = [(-_priority(t), i) for i, t in enumerate(tasks) if waiting[t.key] == 0]
-    heapq.heapify(ready)
-    out: list[TaskSpec] = []
-    while ready:
-        _, i = heapq.heappop(ready)
-        t = tasks[i]
-        out.append(t)
-        for j in users.get(t.key, ()):
-            u = tasks[j]
-            waiting[u.key] -= 1
-            if waiting[u.key] == 0:
-                heapq.heappush(ready, (-_priority(u), j))
-    if len(out) != len(tasks):  # a cycle cannot be planned (Plan.add refuses it); keep the rest in order
-        seen = {t.key for t in out}
-        out.extend(t for t in tasks if t.key not in seen)
-    return out
 
 
 @contextmanager
