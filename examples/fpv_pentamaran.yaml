@@ -42,6 +42,14 @@
 # the drift yaw moment (the equilibrium search needs the 2-norm line search for this one).
 # ASSUMED wind/current coefficients (no data given): Cx, Cy = 1.0 on the frontal/lateral areas
 # (freeboard 0.18 m + panels ~0.3 m: 6.0 / 1.6 m2 in wind; 0.44 / 1.0 m2 underwater), no yaw moment.
+# ASSUMED wire internal damping (the study gives none): segment damping ratio 1 (axial_damping: -1, MoorDyn's
+# BA/-zeta), as MoorDyn's documentation recommends (docs/troubleshooting.rst: a ratio "approaching the critical
+# value" damps the axial resonance of the segments, an artefact of the discretization, here at 1540 rad/s for a
+# 7.6 m element of B1). It is 0.1 % of critical at the wave frequencies (1.7 rad/s): E1 in head seas over 60 s,
+# undamped against damped, mean tension within 0.1 %, std within 1 %, maxima within 0.7 %. Undamped, the slack
+# B1-D1 wires ring at that resonance (tension std 55-123 N on a 60-75 N mean), the line integrator sub-steps
+# down to dt/128 in 30 % of the steps, the line-body coupling does not converge and mirror lines differ; damped,
+# B1 is symmetric (mean tensions to 2e-3 over 300 s) and 2-3 times faster (tests/test_fpv_coupling.py).
 # ASSUMED damping: LF 5 % of critical in surge/sway/yaw, quadratic hull drag Cd = 1 in surge/sway,
 # 5 % of critical linear roll and pitch damping at wave frequency (viscous, not in potential flow).
 # hydro/mesh_convergence.md: GCI of the BEM mesh over 0.4, 0.2, 0.13 m panels (Celik et al. 2008).
@@ -57,6 +65,7 @@ line_types:
     mbl: 30690.0                     # the allowable tension, flagged as the limit
     cd_normal: 1.2
     cd_axial: 0.008
+    axial_damping: -1.0              # segment damping ratio 1 (ASSUMED, see the header)
 body:
   mass: 1094.17
   cog: [0.0, 0.0, 0.14]
@@ -168,10 +177,12 @@ analyses:
     # at a fixed sub-step level), E1 in head seas over 600 s ends every step within 1e-5 m (not
     # flagged), its statistics are symmetric (means to 5e-5; maxima L1 3.81 / L4 3.72 kN,
     # L2 = L3 5.41 kN) and it runs faster than one pass. The slack B1-D1 moorings stay flagged
-    # (B1: 8.8 mm with one pass, 0.92 mm iterated): see the README.
+    # (B1: 8.8 mm with one pass, 0.92 mm iterated) while their wires were undamped (see the header); with the
+    # segment damping they are symmetric, and iterated to 1e-6 m (the EA/l measure of the flag tolerates
+    # 4e-6 m on B1's 95 N) all but 0.2 % of their steps end within it: see the README.
     # python benchmarks/fpv_coupling.py re-measures it.
     coupling_iterations: 20
-    coupling_tol: 1.0e-5
+    coupling_tol: 1.0e-6
     output_dt: 0.2
     allowable_tension: 30690.0
     variants: [length_254.53, length_204.53, length_154.53]
