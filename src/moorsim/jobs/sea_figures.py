@@ -9,7 +9,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["draw_sea_figures"]
+__all__ = ["draw_sea_figures", "sea_figures_entry"]
+
+
+def sea_figures_entry(case_name: str, runs: list[dict], decay: list[dict], folder: Path, discard: float, sea: str,
+                      allowable: float | None) -> dict:
+    """:func:`draw_sea_figures` as the sea state's summary wants it: ``{"figures": [...]}``, or
+    ``{"figures": [], "figures_error": ...}`` if drawing failed. Figures are a view of the runs on
+    disk: a failure to draw them is said, and loses no result."""
+    try:
+        return {"figures": draw_sea_figures(case_name, runs, decay, Path(folder), discard, sea, allowable)}
+    except Exception as exc:
+        return {"figures": [], "figures_error": f"{type(exc).__name__}: {exc}"}
 
 
 def draw_sea_figures(case_name: str, runs: list[dict], decay: list[dict], folder: Path, discard: float, sea: str,

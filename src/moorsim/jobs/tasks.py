@@ -224,13 +224,9 @@ def sea_figures_task(case_name: str, folder: str, discard: float, sea: str, allo
     """The figures of a sea state from its runs' and decays' outcomes (``run_NNNNN``,
     ``decay_NNNNN``, in order; failed ones are left out), as ``{"figures": [...]}``, or with
     ``figures_error`` if drawing failed: the runs are on disk, the task does not fail for it."""
-    from moorsim.jobs.sea_figures import draw_sea_figures
+    from moorsim.jobs.sea_figures import sea_figures_entry
 
     def ok(prefix: str) -> list[dict]:
         return [o.value for k, o in sorted(deps.items()) if k.startswith(prefix) and o.ok]
 
-    try:
-        return {"figures": draw_sea_figures(case_name, ok("run_"), ok("decay_"), Path(folder), discard, sea,
-                                            allowable)}
-    except Exception as exc:  # figures are a view of the runs on disk: say what failed, keep the rest
-        return {"figures": [], "figures_error": f"{type(exc).__name__}: {exc}"}
+    return sea_figures_entry(case_name, ok("run_"), ok("decay_"), Path(folder), discard, sea, allowable)

@@ -305,14 +305,9 @@ def _sea_entry(case: Case, sp: SeaPlan, outcomes: dict, report_lines: list[str] 
     if fo is not None and fo.ok:  # drawn on a worker as soon as the runs were done
         entry.update(fo.value)
         return entry
-    try:
-        from moorsim.jobs.sea_figures import draw_sea_figures
+    from moorsim.jobs.sea_figures import sea_figures_entry
 
-        entry["figures"] = draw_sea_figures(case.name, runs, decay, sp.folder, cfg.discard, sp.name,
-                                            cfg.allowable_tension)
-    except Exception as exc:  # figures are a view of the runs on disk: say what failed, keep the rest
-        entry["figures"] = []
-        entry["figures_error"] = f"{type(exc).__name__}: {exc}"
+    entry.update(sea_figures_entry(case.name, runs, decay, sp.folder, cfg.discard, sp.name, cfg.allowable_tension))
     return entry
 
 
