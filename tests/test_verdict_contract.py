@@ -51,7 +51,8 @@ def _write_run(sea: Path, stem: str, t: np.ndarray, ten: np.ndarray, motion: np.
         {"condition": "intact", "lines_model": "dynamic", "seed": seed, "statistics": {"discard": 0.0}}))
 
 
-def _folder(tmp: Path, t0: float, design: dict, *, slack: bool = False, yaw_runaway: bool = False) -> Path:
+def _folder(tmp: Path, t0: float, design: dict, *, slack: bool = False, yaw_runaway: bool = False,
+            drift: bool = False) -> Path:
     _case(tmp, design)
     (tmp / "summary.json").write_text(json.dumps({"base": {"equilibrium": {
         "body_position": [0, 0, 0, 0, 0, 0],
@@ -70,6 +71,10 @@ def _folder(tmp: Path, t0: float, design: dict, *, slack: bool = False, yaw_runa
         motion = np.zeros((n, 6))
         if yaw_runaway and seed == 2:
             motion[:, 5] = np.radians(np.linspace(0.0, 120.0, n))  # yaw drifts 120 deg
+        if drift and seed == 3:
+            # surge creeping 5 m over the run about a 1 m, 10 s oscillation: the thirds' means
+            # 3.3 m apart, 4.7 std of the oscillation (0.71 m), far beyond its sampling error
+            motion[:, 0] = 5.0 * t / t[-1] + np.sin(2 * np.pi * t / 10.0)
         _write_run(sea, f"intact_seed{seed}", t, ten, motion, seed)
     return tmp
 
@@ -165,13 +170,15 @@ def test_bad_rule_and_missing_folder_exit_2(tmp_path):
 
 def test_flags_are_never_passed_over(tmp_path):
     folder = _folder(tmp_path, 10000.0, DESIGN | {"validity": {"min_duration": 10800.0}}, slack=True,
-                     yaw_runaway=True)
+                     yaw_runaway=True, drift=True)
     v = compute_verdict(folder)
     api = [r for r in v.rows if r.quantity == "tension" and r.rule.startswith("API")][0]
     flags = "; ".join(api.flags)
     assert "slack_snap(1)" in flags                    # one slack-then-snap event of the chain
     assert "heading_band(" in flags                    # 120 deg drift: +-60 deg about the mean > 30 deg
     assert "short_run(1000 s < 10800 s)" in flags      # 1000 s retained, the statistic wants 3 h
+    assert "offset_drift(surge mean moved +3.32 m" in flags  # seed 3 still creeping: 5 m x (1 - 1/3), sampled
+    assert "offset_drift(sway" not in flags            # no sway at all
     doc = v.document()
     assert doc["n_flagged"] > 0 and any(f.startswith("heading_band") for f in doc["flags"])
 

@@ -10,7 +10,11 @@ in the time series (the run JSON's own ``flags`` are kept too):
   range of the case's restoring curves (the statics that describe the mooring stop there);
 - ``slack_snap``: a line went slack (tension below ``slack_fraction`` x its mean) and then
   snapped back above its mean: counted per line;
-- ``unconverged_steps``: body Newton iterations that ended at their limit.
+- ``unconverged_steps``: body Newton iterations that ended at their limit;
+- ``offset_drift``: the mean surge or sway moved between the first and last thirds of the
+  window by more than the record's own variability allows (:mod:`moorsim.design.stationarity`):
+  the body was still drifting, its statistics are of a transient. Not judged when a line broke
+  (the break moves the body to another mean position by design).
 """
 from __future__ import annotations
 
@@ -19,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from moorsim.design.stationarity import mean_drift
 from moorsim.results import RunRecord
 
 __all__ = ["RunExtract", "extract_run", "slack_snap_events", "heading_excursion_deg"]
@@ -110,6 +115,12 @@ def extract_run(rec: RunRecord, *, origin: np.ndarray, equilibrium: np.ndarray |
         exc = float(np.max(np.hypot(motion[:, 0] - equilibrium[0], motion[:, 1] - equilibrium[1])))
         if exc > restoring_range:
             flags.append(f"beyond_restoring_curve({exc:.3g} m > {restoring_range:.3g} m)")
+    if not broken and t.size >= 6:
+        for i, dof in ((0, "surge"), (1, "sway")):
+            dr = mean_drift(t, motion[:, i])
+            if dr.drifts:
+                flags.append(f"offset_drift({dof} mean moved {dr.d:+.3g} m from the first to the last third of "
+                             f"t >= {discard:g} s: {abs(dr.d) / dr.s:.1f} std, {abs(dr.z):.1f} sampling sigma)")
     n_unconv = int(entry.get("unconverged_steps", 0) or 0)
     if n_unconv:
         flags.append(f"unconverged_steps({n_unconv})")
