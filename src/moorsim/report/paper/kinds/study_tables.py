@@ -153,6 +153,12 @@ def _rao_units(dof: str) -> tuple[float, str]:
     return (180.0 / np.pi, "deg/m") if dof in ROTATIONAL_DOFS else (1.0, "m/m")
 
 
+#: an RAO peak below this fraction of the largest peak at its heading (in the table's units, m/m
+#: and deg/m) is not excited there: the sway of a hull symmetric about y = 0 in head seas is
+#: 1e-16 m/m free and 1e-11 moored, and 1 - moored / free would read -4e7 %
+NOT_EXCITED = 1e-6
+
+
 @table_kind("rao_reduction", RaoReductionOptions)
 def rao_reduction(results, spec, opts: RaoReductionOptions) -> list[Table]:
     """Peak of the free-floating and moored RAOs per DOF and heading, and the reduction by the mooring."""
@@ -164,6 +170,7 @@ def rao_reduction(results, spec, opts: RaoReductionOptions) -> list[Table]:
     rows = []
     heads: list[float] = []
     damped = False
+    unexcited = False
     w = np.zeros(0)
     for lab in labels:
         seas = results.frequency_sea_states(lab)
@@ -180,20 +187,29 @@ def rao_reduction(results, spec, opts: RaoReductionOptions) -> list[Table]:
         data = {h: results.frequency(sea_of(h), lab) for h in heads}
         damped = damped or any("line_damping_bem" in d and bool(np.any(d["line_damping_bem"].values))
                                for d in data.values())
+        peaks: dict[float, dict[str, tuple[float, float]]] = {}
+        for h in heads:
+            ds = data[h]
+            hd = np.degrees(ds["heading"].values)
+            dist = np.abs(((hd - h) + 180.0) % 360.0 - 180.0)
+            j = int(np.argmin(dist))
+            if dist[j] > 1e-6:
+                raise ResultsError(f"heading {h} deg is not a BEM heading ({hd.tolist()})")
+            peaks[h] = {}
+            for dof in opts.dofs:
+                f, _ = _rao_units(dof)
+                k = DOF_NAMES.index(dof)
+                peaks[h][dof] = (float(np.max(ds["rao_free_bem_amplitude"].values[:, j, k])) * f,
+                                 float(np.max(ds["rao_moored_bem_amplitude"].values[:, j, k])) * f)
         for dof in opts.dofs:
-            f, unit = _rao_units(dof)
-            k = DOF_NAMES.index(dof)
+            _, unit = _rao_units(dof)
             row: list = [_show(opts, lab), f"{dof} ({unit})"]
             for h in heads:
-                ds = data[h]
-                hd = np.degrees(ds["heading"].values)
-                dist = np.abs(((hd - h) + 180.0) % 360.0 - 180.0)
-                j = int(np.argmin(dist))
-                if dist[j] > 1e-6:
-                    raise ResultsError(f"heading {h} deg is not a BEM heading ({hd.tolist()})")
-                free = float(np.max(ds["rao_free_bem_amplitude"].values[:, j, k])) * f
-                moor = float(np.max(ds["rao_moored_bem_amplitude"].values[:, j, k])) * f
-                row += [free, moor, 100.0 * (1.0 - moor / free) if free > 0 else None]
+                free, moor = peaks[h][dof]
+                largest = max(max(p) for p in peaks[h].values())
+                excited = max(free, moor) > NOT_EXCITED * largest
+                unexcited = unexcited or not excited
+                row += [free, moor, 100.0 * (1.0 - moor / free) if (free > 0 and excited) else None]
             rows.append(row)
     cols = ["case", "DOF"]
     for h in heads:
@@ -202,6 +218,9 @@ def rao_reduction(results, spec, opts: RaoReductionOptions) -> list[Table]:
              "1 - moored peak / free peak.",
              "Moored: the mooring stiffness at the sea state's mean position"
              + (" and the lines' drag damping (frequency-domain lines)." if damped else "; no line damping.")]
+    if unexcited:
+        notes.append(f"Reduction '-': the heading does not excite that DOF (its free and moored peaks below "
+                     f"{NOT_EXCITED:g} of the heading's largest, round-off of a symmetric hull): no ratio to take.")
     notes += list(spec.notes)
     return [Table(name=spec.name, title=spec.title or "RAO peaks, free and moored, and their reduction", columns=cols,
                   rows=rows, source=spec.source, notes=notes)]
