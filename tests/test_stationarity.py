@@ -65,3 +65,10 @@ def test_round_off_in_a_dof_that_does_not_move_is_not_a_drift():
 def test_too_short_a_record_is_an_error_naming_it():
     with pytest.raises(ValueError, match="at least 6 samples"):
         mean_drift(np.arange(3.0), np.zeros(3))
+
+
+def test_a_non_finite_record_is_not_judged():
+    x = np.zeros(400)
+    x[200:] = np.nan
+    dr = mean_drift(np.arange(400, dtype=float), x)
+    assert not dr.drifts and np.isnan(dr.d)

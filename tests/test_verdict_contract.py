@@ -256,3 +256,25 @@ def test_spectral_fatigue_by_hand(tmp_path):
     assert nb.analysis == "frequency"
     dirlik = [r for r in v.rows if r.quantity == "fatigue_life" and r.statistic == "dirlik"][0]
     assert dirlik.value == pytest.approx(nb.value, rel=0.05)  # a narrow band: Dirlik ~ Rayleigh
+
+
+def test_a_run_whose_motion_went_non_finite_is_flagged_not_a_crash(tmp_path):
+    """A diverged record (NaN surge from t = 50 s) is flagged ``non_finite_motion``; the drift test
+    does not judge it (its least-squares trend would be NaN, or fail, depending on numpy)."""
+    import numpy as np
+
+    from moorsim.results import RunRecord
+    from moorsim.verdict.runs import extract_run
+
+    folder = _folder(tmp_path, 10000.0, DESIGN)
+    sea = folder / "time_domain" / "storm_A"
+    t = np.arange(0.0, 100.0, 0.25)
+    motion = np.zeros((t.size, 6))
+    motion[200:, 0] = np.nan
+    _write_run(sea, "intact_seed9", t, np.full(t.size, 1000.0), motion, 9)
+    rec = RunRecord("base", "storm A", "intact", "dynamic", 9, sea / "intact_seed9.json",
+                    json.loads((sea / "intact_seed9.json").read_text()))
+    ex = extract_run(rec, origin=np.zeros(2), equilibrium=None, restoring_range=None, heading_band_deg=30.0,
+                     slack_fraction=0.1)
+    assert "non_finite_motion" in ex.flags
+    assert not any(f.startswith("offset_drift") for f in ex.flags)

@@ -27,6 +27,8 @@ creeping 8-16 m downstream between the first and last hours of the window.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["DRIFT_MIN", "DRIFT_STD", "DRIFT_Z", "Drift", "integral_time_scale", "mean_drift"]
@@ -76,6 +78,8 @@ class Drift:
 def mean_drift(time: np.ndarray, x: np.ndarray) -> Drift:
     """The drift test (module doc) of ``x`` sampled at ``time`` (s, uniform), over the whole record.
 
+    A record with non-finite samples is not judged (``drifts`` False, the rest NaN).
+
     Raises
     ------
     ValueError
@@ -88,6 +92,8 @@ def mean_drift(time: np.ndarray, x: np.ndarray) -> Drift:
     dt = float(t[1] - t[0])
     if not dt > 0.0:
         raise ValueError(f"mean_drift: time must increase (first step {dt} s)")
+    if not np.all(np.isfinite(y)):  # a diverged record is flagged for that (non_finite_motion), not judged here
+        return Drift(math.nan, math.nan, math.nan, math.nan)
     n3 = t.size // 3
     d = float(np.mean(y[-n3:]) - np.mean(y[:n3]))
     resid = y - np.polyval(np.polyfit(t, y, 1), t)
