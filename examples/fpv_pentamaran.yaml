@@ -159,8 +159,10 @@ analyses:
   # time_domain/tension_boxes_cases.png: box plots of each line's tension per length and heading
   # (whiskers 1.5 IQR, outliers drawn) against the 30.69 kN allowable; paper/max_tension.md: the
   # largest outlier of each box (the study's maximum tension) and its ratio to 30.69 kN. The start-up
-  # (1800 s: with the anchors fixed the slack B1-D1 moorings let the float drift 50-170 m before the
-  # upstream lines hold it) is left out of the statistics.
+  # (1800 s) is left out of the statistics. PREDICTED: on the slack B1-D1 wires the float does not settle
+  # within the 3 hours: held back by the friction of the wire it drags over the seabed it creeps downstream
+  # (B1 head seas: mean surge 79.5 m in the first hour after the start-up, 95.4 m in the last; the
+  # frictionless static equilibrium is 170.9 m), and the verdict flags those runs offset_drift (README).
   # ASSUMED (no data in the study): one seed; LF damping from the hull drag (hydro section), the
   # wave-drift damping and the lines' own drag; line drag in still water (the current acts on the hull).
   time_domain:
