@@ -15,7 +15,7 @@ import time
 import dask
 import pytest
 
-from moorsim.batch.cluster import DaskExecutor, TaskSpec
+from moorsim.batch.cluster import LOCAL_SCHEDULER_CONFIG, DaskExecutor, TaskSpec
 
 
 def _database() -> bytes:
@@ -37,9 +37,11 @@ class _Quiet:
 
 @pytest.mark.slow
 def test_runs_needing_the_database_use_both_workers():
+    """With the scheduler configuration of moorsim's local cluster (its active memory manager off:
+    on, it dropped the copy within 2-4 s, and under load every run went to one worker)."""
     from distributed import Client, LocalCluster
 
-    with dask.config.set({"distributed.scheduler.work-stealing": False}):
+    with dask.config.set({"distributed.scheduler.work-stealing": False, **LOCAL_SCHEDULER_CONFIG}):
         with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
             tasks = [TaskSpec("database:a", _database, kind="database")]
@@ -162,3 +164,19 @@ def test_two_workers_start_the_tasks_longest_first_as_they_free():
     starts = {k: out[f"run:{k}"].value[1] for k in cost}
     # a and b first, one on each worker; then c, d, e on b's worker as it frees, none waiting for a
     assert max(starts["a"], starts["b"]) < starts["c"] < starts["d"] < starts["e"] < starts["a"] + cost["a"]
+
+
+@pytest.mark.slow
+def test_the_copy_outlives_the_active_memory_manager():
+    """The database copied to both workers is still on both 4.5 s later (two ticks of Dask's active
+    memory manager, which would drop it), so the runs placed late in a batch find it anywhere."""
+    from distributed import Client, LocalCluster
+
+    with dask.config.set(LOCAL_SCHEDULER_CONFIG):
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                Client(cluster) as client:
+            fut = client.submit(_database)
+            DaskExecutor(client, "test")._spread([fut])
+            assert len(client.who_has([fut])[fut.key]) == 2
+            time.sleep(4.5)
+            assert len(client.who_has([fut])[fut.key]) == 2

@@ -256,6 +256,15 @@ class DaskExecutor:
 #: a database that is ready within this many seconds (s) was read from the cache, not computed
 QUICK_DATABASE_S = 3.0
 
+#: Dask configuration of the local cluster's scheduler. Its active memory manager is off: by
+#: default it drops, every 2 s, each replica that no waiting task needs (``ReduceReplicas``),
+#: and so undid :meth:`DaskExecutor._spread` 2-4 s after the copy (measured: 2 holders right
+#: after ``replicate``, 1 four seconds later). A run submitted after that could go only to the
+#: worker that made the database, and with work stealing off every run of a batch did
+#: (``tests/test_batch_spread.py``, seen under load in CI). A batch holds few and small shared
+#: results (databases of a few MB), so keeping every copy costs nothing.
+LOCAL_SCHEDULER_CONFIG = {"distributed.scheduler.active-memory-manager.start": False}
+
 
 def _priority(t: TaskSpec) -> int:
     """Dask priority (higher first): databases (everything waits on them), then the costliest tasks."""
@@ -303,8 +312,11 @@ def open_executor(workers: int | None = None, scheduler: str | None = None, n_ta
     for var in ("PYTHONPATH", "MOORSIM_CACHE_DIR"):  # the workers import the same moorsim, share the cache
         if var in os.environ:
             env[var] = os.environ[var]
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=env, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+    import dask
+
+    with dask.config.set(LOCAL_SCHEDULER_CONFIG):  # read when the scheduler starts, in this process
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, env=env, dashboard_address=None,
+                               silence_logs=logging.ERROR)
     client = Client(cluster)
     try:
         yield DaskExecutor(client, f"local Dask cluster, {n} worker processes x 1 thread")
