@@ -72,7 +72,7 @@ def test_example_coupling_is_resolved_and_symmetric(tmp_path):
 
 
 @pytest.mark.slow
-def test_example_coupling_is_resolved_at_every_step_over_600_s(tmp_path):
+def test_example_coupling_is_resolved_over_600_s(tmp_path):
     """Ten minutes of it: all but a few steps (at most 1 in 1000) end within the example's
     coupling_tol of 1e-6 m, none beyond 0.1 mm, and the run is not flagged (measured: one step at
     0.03 mm; mirror lines equal to 1e-11 in mean, std and maximum). With the relaxed passes alone 5 of the 12000 steps

@@ -201,13 +201,13 @@ def rao_reduction(results, spec, opts: RaoReductionOptions) -> list[Table]:
                 k = DOF_NAMES.index(dof)
                 peaks[h][dof] = (float(np.max(ds["rao_free_bem_amplitude"].values[:, j, k])) * f,
                                  float(np.max(ds["rao_moored_bem_amplitude"].values[:, j, k])) * f)
+        largest = {h: max(max(p) for p in peaks[h].values()) for h in heads}  # per heading, over the DOFs
         for dof in opts.dofs:
             _, unit = _rao_units(dof)
             row: list = [_show(opts, lab), f"{dof} ({unit})"]
             for h in heads:
                 free, moor = peaks[h][dof]
-                largest = max(max(p) for p in peaks[h].values())
-                excited = max(free, moor) > NOT_EXCITED * largest
+                excited = max(free, moor) > NOT_EXCITED * largest[h]
                 unexcited = unexcited or not excited
                 row += [free, moor, 100.0 * (1.0 - moor / free) if (free > 0 and excited) else None]
             rows.append(row)
